@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.21)
+project(quatframe VERSION 0.1.0 DESCRIPTION "Quaternions, rotations and frame transforms in the notation of the seed" LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# The library: header-only, C++17, on Eigen.
+add_library(quatframe INTERFACE)
+add_library(quatframe::quatframe ALIAS quatframe)
+target_include_directories(quatframe INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(quatframe INTERFACE Eigen3::Eigen)
+target_compile_features(quatframe INTERFACE cxx_std_17)
+
+install(TARGETS quatframe EXPORT quatframeTargets)
+install(DIRECTORY include/quatframe DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(QUATFRAME_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/quatframe)
+install(EXPORT quatframeTargets NAMESPACE quatframe:: DESTINATION ${QUATFRAME_CMAKE_DIR})
+configure_package_config_file(cmake/quatframeConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/quatframeConfig.cmake
+  INSTALL_DESTINATION ${QUATFRAME_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/quatframeConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quatframeConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/quatframeConfigVersion.cmake
+        DESTINATION ${QUATFRAME_CMAKE_DIR})
+
+if(PROJECT_IS_TOP_LEVEL)
+  option(QUATFRAME_BUILD_TOOLS "Build the quatframe command-line tool" ON)
+  option(QUATFRAME_BUILD_TESTS "Build the tests" ON)
+
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  endif()
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  # Warnings for our own targets only, never in the INTERFACE of quatframe.
+  set(QUATFRAME_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+  if(QUATFRAME_BUILD_TOOLS)
+    add_subdirectory(tools/quatframe)
+  endif()
+  if(QUATFRAME_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+endif()

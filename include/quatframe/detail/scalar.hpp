@@ -1,0 +1,63 @@
+// quatframe internals: scalar helpers that also work for autodiff scalars.
+#pragma once
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <type_traits>
+
+#include "../error.hpp"
+
+namespace quatframe::detail {
+
+template <typename T, typename = void>
+struct has_value_member : std::false_type {};
+template <typename T>
+struct has_value_member<T, std::void_t<decltype(std::declval<const T&>().value())>> : std::true_type {};
+template <typename T, typename = void>
+struct has_a_member : std::false_type {};
+template <typename T>
+struct has_a_member<T, std::void_t<decltype(std::declval<const T&>().a)>> : std::true_type {};
+
+/// The plain value of a scalar, for messages: itself, Eigen AutoDiffScalar's value(), ceres Jet's a.
+template <typename T>
+long double plain_value(const T& x) {
+  if constexpr (std::is_arithmetic_v<T>) {
+    return static_cast<long double>(x);
+  } else if constexpr (has_value_member<T>::value) {
+    return plain_value(x.value());
+  } else if constexpr (has_a_member<T>::value) {
+    return plain_value(x.a);
+  } else {
+    return static_cast<long double>(x);
+  }
+}
+
+/// True when x is neither NaN nor infinite (generic: inf − inf and NaN compare unequal).
+template <typename T>
+bool is_finite(const T& x) {
+  const long double v = plain_value(x);
+  return std::isfinite(v);
+}
+
+inline std::string format_number(long double v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << static_cast<double>(v);
+  return out.str();
+}
+
+template <typename T>
+std::string str(const T& x) {
+  return format_number(plain_value(x));
+}
+
+/// Throws Error(non_finite) naming `what` when any of the values is NaN or infinite.
+template <typename T, typename... Rest>
+void require_finite(const char* what, const T& first, const Rest&... rest) {
+  if (!(is_finite(first) && (is_finite(rest) && ...))) {
+    throw Error(ErrorCode::non_finite, std::string(what) + " contains NaN or infinity");
+  }
+}
+
+}  // namespace quatframe::detail

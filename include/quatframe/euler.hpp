@@ -1,0 +1,204 @@
+// quatframe representations: Euler angles, all 12 sequences, intrinsic and extrinsic (the seed's ⑤).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <string_view>
+
+#include "matrix.hpp"
+#include "tolerance.hpp"
+#include "unit_quaternion.hpp"
+
+namespace quatframe {
+
+/// Whether each turn of an Euler sequence is about an axis of the moving frame (intrinsic:
+/// the seed's "about its own z, then the new y, then the new x") or of the fixed start frame
+/// (extrinsic). Always explicit; there is no default.
+enum class EulerFrame { intrinsic, extrinsic };
+
+/// Three axes named in the order the turns are applied, e.g. "zyx": first about z, then y, then x.
+/// Tait–Bryan (all three differ: xyz xzy yxz yzx zxy zyx) or proper Euler (first = third:
+/// xyx xzx yxy yzy zxz zyz). Consecutive axes always differ.
+class EulerSequence {
+ public:
+  /// Axis indices 0 = x, 1 = y, 2 = z; throws Error(unknown_sequence) for any other triple.
+  constexpr EulerSequence(int first, int second, int third) : axes_{first, second, third} {
+    if (!valid(first, second, third)) {
+      throw Error(ErrorCode::unknown_sequence, "Euler sequence must have three axes x, y, z with no two "
+                                               "consecutive axes equal");
+    }
+  }
+  /// From a name such as "zyx" or "ZXZ" (case ignored); throws Error(unknown_sequence) naming it.
+  static EulerSequence parse(std::string_view name) {
+    std::array<int, 3> a{-1, -1, -1};
+    if (name.size() == 3) {
+      for (int i = 0; i < 3; ++i) {
+        const char c = name[static_cast<std::size_t>(i)];
+        a[static_cast<std::size_t>(i)] = (c == 'x' || c == 'X') ? 0 : (c == 'y' || c == 'Y') ? 1 : (c == 'z' || c == 'Z') ? 2 : -1;
+      }
+    }
+    if (!valid(a[0], a[1], a[2])) {
+      throw Error(ErrorCode::unknown_sequence,
+                  "unknown Euler sequence '" + std::string(name) +
+                      "': use one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz");
+    }
+    return EulerSequence(a[0], a[1], a[2]);
+  }
+  /// The seed's sequence: z, then y, then x.
+  static constexpr EulerSequence zyx() { return EulerSequence(2, 1, 0); }
+
+  [[nodiscard]] constexpr int axis(int i) const { return axes_[static_cast<std::size_t>(i)]; }
+  [[nodiscard]] constexpr bool is_proper() const { return axes_[0] == axes_[2]; }
+  [[nodiscard]] std::string name() const {
+    const char* letters = "xyz";
+    return {letters[axes_[0]], letters[axes_[1]], letters[axes_[2]]};
+  }
+  constexpr bool operator==(const EulerSequence& o) const {
+    return axes_[0] == o.axes_[0] && axes_[1] == o.axes_[1] && axes_[2] == o.axes_[2];
+  }
+
+ private:
+  static constexpr bool valid(int a, int b, int c) {
+    return a >= 0 && a < 3 && b >= 0 && b < 3 && c >= 0 && c < 3 && a != b && b != c;
+  }
+  std::array<int, 3> axes_;
+};
+
+/// Three Euler angles (radians), each with the axis of the same position in `sequence`.
+/// Ranges from euler_from_quaternion: first and third in (−π, π]; middle in [−π/2, π/2]
+/// (Tait–Bryan) or [0, π] (proper). `gimbal_lock` is true when the middle angle is at its
+/// singular value (±π/2, or 0 / π) within gimbal_lock_tolerance(): then only the sum or the
+/// difference of first and third is determined, the third is set to 0 and the first carries
+/// the whole turn.
+template <typename T>
+struct EulerAngles {
+  Vector3<T> angles;
+  EulerSequence sequence;
+  EulerFrame frame;
+  bool gimbal_lock;
+};
+
+namespace detail {
+/// The active quaternion (cos θ/2, sin θ/2 · e_axis) of a turn by θ about a basis axis.
+template <typename T>
+Quaternion<T> elementary_active(int axis, const T& angle) {
+  using std::cos;
+  using std::sin;
+  const T half = angle / T(2);
+  Vector3<T> v = Vector3<T>::Zero();
+  v(axis) = sin(half);
+  return Quaternion<T>(cos(half), v);
+}
+
+/// Wraps an angle in [−3π, 3π] into (−π, π].
+template <typename T>
+T wrap_pi(T a) {
+  const T pi = T(EIGEN_PI);
+  if (a > pi) a -= T(2) * pi;
+  if (a <= -pi) a += T(2) * pi;
+  return a;
+}
+}  // namespace detail
+
+/// ^A_B q for B obtained from A by the turns angles(0), angles(1), angles(2) (radians) about
+/// the axes of `sequence`, in that order, each about the moving frame's axis (intrinsic) or
+/// the fixed frame A's axis (extrinsic). With R_i the usual right-handed elementary matrices:
+///   intrinsic "abc": ^B_A M = R_a(angles(0)) · R_b(angles(1)) · R_c(angles(2))
+///   extrinsic "abc": ^B_A M = R_c(angles(2)) · R_b(angles(1)) · R_a(angles(0))
+/// and ^A_B M = (^B_A M)ᵀ. The seed's "zyx order (r, β, α)" is intrinsic zyx. Throws
+/// Error(non_finite) for a NaN or infinite angle.
+template <typename T>
+Quaternion<T> quaternion_from_euler(const Vector3<T>& angles, EulerSequence sequence, EulerFrame frame) {
+  detail::require_finite("Euler angles", angles(0), angles(1), angles(2));
+  const Quaternion<T> q1 = detail::elementary_active(sequence.axis(0), angles(0));
+  const Quaternion<T> q2 = detail::elementary_active(sequence.axis(1), angles(1));
+  const Quaternion<T> q3 = detail::elementary_active(sequence.axis(2), angles(2));
+  // Active quaternion of ^B_A M; the frame rotation ^A_B q is its conjugate.
+  const Quaternion<T> active = frame == EulerFrame::intrinsic ? q1 * q2 * q3 : q3 * q2 * q1;
+  return active.conjugate();
+}
+
+/// The Euler angles of a unit ^A_B q (not checked) for `sequence` and `frame`, such that
+/// quaternion_from_euler(result.angles, sequence, frame) is ±q. Computed from the quaternion
+/// directly, without a matrix: Bernardes & Viollet, "Quaternion to Euler angles conversion: a
+/// direct, general and computationally efficient method", PLOS ONE 17(11), 2022. Ranges and
+/// the gimbal-lock rule: see EulerAngles. Near (not at) a lock the angles still rebuild q to
+/// within a few ε, since the half-angle terms lose only absolute, not relative, precision.
+template <typename T>
+EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence sequence, EulerFrame frame,
+                                     const T& lock_tolerance = gimbal_lock_tolerance<T>()) {
+  using std::atan2;
+  using std::sqrt;
+  const T pi = T(EIGEN_PI);
+  // The method is stated for the active quaternion and extrinsic turns; an intrinsic sequence
+  // is the extrinsic one with axes and angles reversed.
+  const Quaternion<T> active = q_A_B.conjugate();
+  const bool extrinsic = frame == EulerFrame::extrinsic;
+  const int i = sequence.axis(extrinsic ? 0 : 2);
+  const int j = sequence.axis(1);
+  const bool proper = sequence.is_proper();
+  const int k = proper ? 3 - i - j : sequence.axis(extrinsic ? 2 : 0);
+  const int sign = (i - j) * (j - k) * (k - i) / 2;  // +1 for an even permutation (x y z), −1 odd
+  const T s = T(sign);
+  const T qw = active.w();
+  const Vector3<T> qv = active.vec();
+
+  T a, b, c, d;
+  if (proper) {
+    a = qw, b = qv(i), c = qv(j), d = qv(k) * s;
+  } else {
+    a = qw - qv(j), b = qv(i) + qv(k) * s, c = qv(j) + qw, d = qv(k) * s - qv(i);
+  }
+  const T ab = sqrt(a * a + b * b);
+  const T cd = sqrt(c * c + d * d);
+  const T half_sum = atan2(b, a);
+  const T half_diff = atan2(d, c);
+
+  // e0, e1, e2: angles of the extrinsic sequence i, j, k (before the Tait–Bryan sign and shift).
+  T e0, e1, e2;
+  bool lock = false;
+  if (cd <= lock_tolerance || ab <= lock_tolerance) {
+    lock = true;
+    // Only e0 + e2 (middle 0) or e2 − e0 (middle π) is fixed. The caller's third angle is set to
+    // 0: that is e2 for an extrinsic caller, e0 for an intrinsic one (the order is reversed).
+    const bool middle_zero = cd <= ab;
+    e1 = middle_zero ? T(0) : pi;
+    const T fixed = middle_zero ? T(2) * half_sum : T(2) * half_diff;  // e0 + e2, or e2 − e0
+    if (extrinsic) {
+      e2 = T(0);
+      e0 = middle_zero ? fixed : -fixed;
+    } else {
+      e0 = T(0);
+      e2 = fixed;
+    }
+  } else {
+    e1 = T(2) * atan2(cd, ab);
+    e0 = half_sum - half_diff;
+    e2 = half_sum + half_diff;
+  }
+  if (!proper) {
+    e2 = e2 * s;
+    e1 = e1 - pi / T(2);
+  }
+  Vector3<T> out = extrinsic ? Vector3<T>(e0, e1, e2) : Vector3<T>(e2, e1, e0);
+  out(0) = detail::wrap_pi(out(0));
+  out(2) = detail::wrap_pi(out(2));
+  return {out, sequence, frame, lock};
+}
+
+/// The Euler angles of ^A_B M: validates m (check_rotation_matrix, throws what it throws),
+/// then euler_from_quaternion(quaternion_from_matrix(m)).
+template <typename T>
+EulerAngles<T> euler_from_matrix(const Matrix3<T>& m, EulerSequence sequence, EulerFrame frame,
+                                 const T& tol = default_tolerance<T>()) {
+  return euler_from_quaternion(quaternion_from_matrix(m, tol), sequence, frame);
+}
+
+/// ^A_B M from Euler angles, the matrix form of quaternion_from_euler.
+template <typename T>
+Matrix3<T> matrix_from_euler(const Vector3<T>& angles, EulerSequence sequence, EulerFrame frame) {
+  return matrix_from_quaternion(quaternion_from_euler(angles, sequence, frame));
+}
+
+}  // namespace quatframe

@@ -1,0 +1,114 @@
+// quatframe frames: FrameRotation<To, From>, the seed's ^From_To q, with frames checked by the compiler.
+#pragma once
+
+#include <type_traits>
+
+#include "axis_angle.hpp"
+#include "euler.hpp"
+#include "matrix.hpp"
+#include "unit_quaternion.hpp"
+
+namespace quatframe {
+
+/// The rotation of frame `To` relative to frame `From`: the seed's ^From_To q. It carries
+/// coordinates from `From` to `To` (^To v = q ⊗ (0, ^From v) ⊗ q*, ^To v = ^From_To M · ^From v).
+/// Any type is a frame tag (`struct Body {};`). Frames chain right to left, as the seed writes
+/// them: FrameRotation<C, B> * FrameRotation<B, A> is FrameRotation<C, A>, and a product whose
+/// frames do not meet does not compile.
+///
+/// Class invariant: quaternion() is unit within a few ε. Every named constructor validates
+/// its input (throwing quatframe::Error) and then normalises exactly.
+template <typename To, typename From, typename T = double>
+class FrameRotation {
+ public:
+  using Scalar = T;
+  using to_frame = To;
+  using from_frame = From;
+
+  /// The identity: To and From coincide.
+  FrameRotation() = default;
+  static FrameRotation identity() { return FrameRotation(); }
+
+  /// From ^From_To q (scalar first). Throws per check_unit_quaternion (NaN/Inf, zero, norm
+  /// off 1 by more than tol), then normalises.
+  static FrameRotation from_quaternion(const Quaternion<T>& q_From_To, const T& tol = default_tolerance<T>()) {
+    check_unit_quaternion(q_From_To, tol);
+    return FrameRotation(q_From_To.normalized());
+  }
+  /// From ^From_To M. Throws per check_rotation_matrix (NaN/Inf, not orthonormal, reflection).
+  static FrameRotation from_matrix(const Matrix3<T>& M_From_To, const T& tol = default_tolerance<T>()) {
+    return FrameRotation(quaternion_from_matrix(M_From_To, tol));
+  }
+  /// To is From turned by `angle` (radians) about the unit `axis_in_From`: the seed's ①.
+  /// Throws per check_unit_axis, or for a NaN/Inf angle.
+  static FrameRotation from_axis_angle(const Vector3<T>& axis_in_From, const T& angle,
+                                       const T& tol = default_tolerance<T>()) {
+    return FrameRotation(quaternion_from_axis_angle(axis_in_From, angle, tol));
+  }
+  /// To is From turned by ‖r‖ radians about r/‖r‖, r given in From. Throws for NaN/Inf.
+  static FrameRotation from_rotation_vector(const Vector3<T>& r_in_From) {
+    return FrameRotation(quaternion_from_rotation_vector(r_in_From));
+  }
+  /// To is From turned by the Euler angles (radians) of `sequence`, intrinsic or extrinsic;
+  /// see quaternion_from_euler. Throws for NaN/Inf.
+  static FrameRotation from_euler(const Vector3<T>& angles, EulerSequence sequence, EulerFrame frame) {
+    return FrameRotation(quaternion_from_euler(angles, sequence, frame));
+  }
+
+  /// ^From_To q, unit, with the sign it was built with (see canonical()).
+  const Quaternion<T>& quaternion() const { return q_; }
+  /// ^From_To M: ^To v = M · ^From v; its columns are From's axes written in To.
+  Matrix3<T> matrix() const { return matrix_from_quaternion(q_); }
+  /// Euler angles that turn From into To; see euler_from_quaternion for ranges and gimbal lock.
+  EulerAngles<T> to_euler(EulerSequence sequence, EulerFrame frame) const {
+    return euler_from_quaternion(q_, sequence, frame);
+  }
+  /// The axis (in From) and angle in [0, π] that turn From into To.
+  AxisAngle<T> to_axis_angle() const { return axis_angle_from_quaternion(q_); }
+  /// The rotation vector (in From), norm in [0, π], that turns From into To.
+  Vector3<T> to_rotation_vector() const { return rotation_vector_from_quaternion(q_); }
+
+  /// ^To_From q = (^From_To q)*.
+  FrameRotation<From, To, T> inverse() const {
+    return FrameRotation<From, To, T>::from_unit_quaternion_unchecked(q_.conjugate());
+  }
+
+  /// ^Mid_To q = ^From_To q ⊗ ^Mid_From q: compose, right to left. Frames must chain.
+  template <typename RhsTo, typename RhsFrom>
+  FrameRotation<To, RhsFrom, T> operator*(const FrameRotation<RhsTo, RhsFrom, T>& rhs) const {
+    static_assert(std::is_same_v<From, RhsTo>,
+                  "quatframe: frames do not chain: in FrameRotation<C, B> * FrameRotation<B, A> the left "
+                  "side's From frame must be the right side's To frame");
+    return FrameRotation<To, RhsFrom, T>::from_unit_quaternion_unchecked(q_ * rhs.quaternion());
+  }
+
+  /// ^To v from ^From v: carries a vector's coordinates from From to To.
+  template <typename Derived>
+  Vector3<T> operator*(const Eigen::MatrixBase<Derived>& v_in_From) const {
+    return transform(q_, v_in_From);
+  }
+
+  /// The same rotation in another scalar type.
+  template <typename U>
+  FrameRotation<To, From, U> cast() const {
+    return FrameRotation<To, From, U>::from_unit_quaternion_unchecked(q_.template cast<U>());
+  }
+
+  /// For code that already holds a unit ^From_To q (a hot path): no check at all. A non-unit
+  /// q breaks the class invariant and every result after it.
+  static FrameRotation from_unit_quaternion_unchecked(const Quaternion<T>& q_From_To) {
+    return FrameRotation(q_From_To);
+  }
+
+ private:
+  explicit FrameRotation(const Quaternion<T>& q) : q_(q) {}
+  Quaternion<T> q_;
+};
+
+/// True when a and b are the same rotation within tol on the quaternion coefficients (q ≡ −q).
+template <typename To, typename From, typename T>
+bool is_approx(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b, const T& tol) {
+  return is_same_rotation(a.quaternion(), b.quaternion(), tol);
+}
+
+}  // namespace quatframe

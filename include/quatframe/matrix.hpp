@@ -1,0 +1,96 @@
+// quatframe representations: rotation matrix ↔ quaternion (the seed's ③, ④).
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include "tolerance.hpp"
+#include "unit_quaternion.hpp"
+
+namespace quatframe {
+
+/// ^A_B M from ^A_B q = [q1, q2, q3, q4] by the seed's ③ (errata 1 applied):
+///   [2q1²−1+2q2²   2(q2q3−q1q4)  2(q2q4+q1q3)]
+///   [2(q2q3+q1q4)  2q1²−1+2q3²   2(q3q4−q1q2)]
+///   [2(q2q4−q1q3)  2(q3q4+q1q2)  2q1²−1+2q4² ]
+/// so that ^B v = ^A_B M · ^A v; its columns are A's axes written in B. q must be unit (not
+/// checked); the diagonal uses 1 − 2(·) forms, equal for unit q and one rounding shorter.
+template <typename T>
+Matrix3<T> matrix_from_quaternion(const Quaternion<T>& q) {
+  const T w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const T x2 = x + x, y2 = y + y, z2 = z + z;
+  const T xx = x * x2, yy = y * y2, zz = z * z2;
+  const T xy = x * y2, xz = x * z2, yz = y * z2;
+  const T wx = w * x2, wy = w * y2, wz = w * z2;
+  Matrix3<T> m;
+  m << T(1) - (yy + zz), xy - wz, xz + wy,
+       xy + wz, T(1) - (xx + zz), yz - wx,
+       xz - wy, yz + wx, T(1) - (xx + yy);
+  return m;
+}
+
+/// Throws unless m is a rotation matrix: every entry finite (Error(non_finite)),
+/// max|mᵀm − I| ≤ tol (Error(not_orthonormal), naming the deviation), det m > 0
+/// (Error(reflection): an orthonormal matrix of determinant −1 is a mirror, such as the seed's
+/// printed ④ matrix, errata 3).
+template <typename T>
+void check_rotation_matrix(const Matrix3<T>& m, const T& tol = default_tolerance<T>()) {
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) {
+      if (!detail::is_finite(m(row, col))) {
+        throw Error(ErrorCode::non_finite, "matrix entry (" + std::to_string(row + 1) + "," +
+                                               std::to_string(col + 1) + ") is NaN or infinite");
+      }
+    }
+  }
+  const T deviation = (m.transpose() * m - Matrix3<T>::Identity()).cwiseAbs().maxCoeff();
+  if (!(deviation <= tol)) {
+    throw Error(ErrorCode::not_orthonormal, "matrix is not orthonormal: max|MᵀM − I| = " +
+                                                detail::str(deviation) + " (tolerance " + detail::str(tol) + ")");
+  }
+  const T det = m.determinant();
+  if (!(det > T(0))) {
+    throw Error(ErrorCode::reflection, "matrix has determinant " + detail::str(det) +
+                                           ": a reflection, not a rotation");
+  }
+}
+
+namespace detail {
+/// Shepperd's method (J. Guidance and Control 1(3), 1978): the quaternion of a rotation matrix
+/// from the largest of w², x², y², z², so no square root is taken of a small difference and
+/// the result stays exact near 180°. No validation; the result is normalised, sign free.
+template <typename T>
+Quaternion<T> quaternion_from_matrix_unchecked(const Matrix3<T>& m) {
+  using std::sqrt;
+  const T trace = m(0, 0) + m(1, 1) + m(2, 2);
+  Quaternion<T> q;
+  if (trace >= m(0, 0) && trace >= m(1, 1) && trace >= m(2, 2)) {
+    const T s = sqrt(T(1) + trace) * T(2);  // 4w
+    q = Quaternion<T>(s / T(4), (m(2, 1) - m(1, 2)) / s, (m(0, 2) - m(2, 0)) / s, (m(1, 0) - m(0, 1)) / s);
+  } else if (m(0, 0) >= m(1, 1) && m(0, 0) >= m(2, 2)) {
+    const T s = sqrt(T(1) + m(0, 0) - m(1, 1) - m(2, 2)) * T(2);  // 4x
+    q = Quaternion<T>((m(2, 1) - m(1, 2)) / s, s / T(4), (m(0, 1) + m(1, 0)) / s, (m(0, 2) + m(2, 0)) / s);
+  } else if (m(1, 1) >= m(2, 2)) {
+    const T s = sqrt(T(1) - m(0, 0) + m(1, 1) - m(2, 2)) * T(2);  // 4y
+    q = Quaternion<T>((m(0, 2) - m(2, 0)) / s, (m(0, 1) + m(1, 0)) / s, s / T(4), (m(1, 2) + m(2, 1)) / s);
+  } else {
+    const T s = sqrt(T(1) - m(0, 0) - m(1, 1) + m(2, 2)) * T(2);  // 4z
+    q = Quaternion<T>((m(1, 0) - m(0, 1)) / s, (m(0, 2) + m(2, 0)) / s, (m(1, 2) + m(2, 1)) / s, s / T(4));
+  }
+  return q.normalized();
+}
+}  // namespace detail
+
+/// ^A_B q from ^A_B M (the inverse of matrix_from_quaternion), canonical sign (w ≥ 0).
+/// Validates m with check_rotation_matrix(m, tol) first and throws what it throws. An input
+/// inside the tolerance but not exactly orthonormal gives the unit quaternion of Shepperd's
+/// method, which differs from the nearest rotation by O(tol).
+template <typename T>
+Quaternion<T> quaternion_from_matrix(const Matrix3<T>& m, const T& tol = default_tolerance<T>()) {
+  check_rotation_matrix(m, tol);
+  return canonical(detail::quaternion_from_matrix_unchecked(m));
+}
+
+}  // namespace quatframe

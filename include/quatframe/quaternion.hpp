@@ -1,0 +1,199 @@
+// quatframe algebra: the quaternion, scalar first, with the seed's Hamilton product.
+// Nothing in this file knows about frames or rotations; see frame_rotation.hpp for those.
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
+
+#include "detail/scalar.hpp"
+#include "error.hpp"
+
+namespace quatframe {
+
+template <typename T>
+using Vector3 = Eigen::Matrix<T, 3, 1>;
+template <typename T>
+using Vector4 = Eigen::Matrix<T, 4, 1>;
+template <typename T>
+using Matrix3 = Eigen::Matrix<T, 3, 3>;
+
+/// A quaternion q = w + x·i + y·j + z·k, stored and written scalar first: (w, x, y, z) =
+/// (q1, q2, q3, q4) in the seed. Any value, not only unit ones; the default is the identity.
+template <typename T>
+class Quaternion {
+ public:
+  using Scalar = T;
+
+  Quaternion() : w_(1), x_(0), y_(0), z_(0) {}
+  Quaternion(T w, T x, T y, T z) : w_(w), x_(x), y_(y), z_(z) {}
+  /// (w, v): scalar part w, vector part v.
+  Quaternion(T w, const Vector3<T>& v) : w_(w), x_(v.x()), y_(v.y()), z_(v.z()) {}
+
+  static Quaternion identity() { return Quaternion(); }
+  /// The pure quaternion (0, v) that stands for a 3-vector in q ⊗ (0, v) ⊗ q*.
+  static Quaternion pure(const Vector3<T>& v) { return Quaternion(T(0), v); }
+  /// From the four coefficients in the order (w, x, y, z).
+  static Quaternion from_wxyz(const Vector4<T>& wxyz) {
+    return Quaternion(wxyz(0), wxyz(1), wxyz(2), wxyz(3));
+  }
+
+  const T& w() const { return w_; }
+  const T& x() const { return x_; }
+  const T& y() const { return y_; }
+  const T& z() const { return z_; }
+  T& w() { return w_; }
+  T& x() { return x_; }
+  T& y() { return y_; }
+  T& z() { return z_; }
+
+  /// The vector part (x, y, z).
+  Vector3<T> vec() const { return Vector3<T>(x_, y_, z_); }
+  /// The four coefficients in the order (w, x, y, z).
+  Vector4<T> wxyz() const { return Vector4<T>(w_, x_, y_, z_); }
+
+  T squared_norm() const { return w_ * w_ + x_ * x_ + y_ * y_ + z_ * z_; }
+  T norm() const {
+    using std::sqrt;
+    return sqrt(squared_norm());
+  }
+
+  /// q* = (w, −x, −y, −z).
+  Quaternion conjugate() const { return Quaternion(w_, -x_, -y_, -z_); }
+
+  /// q⁻¹ = q* / ‖q‖². Throws Error(zero_norm) for a zero quaternion, Error(non_finite) for NaN/Inf.
+  Quaternion inverse() const {
+    const T n2 = checked_squared_norm("quaternion to invert");
+    return Quaternion(w_ / n2, -x_ / n2, -y_ / n2, -z_ / n2);
+  }
+
+  /// q / ‖q‖. Throws Error(zero_norm) for a zero quaternion, Error(non_finite) for NaN/Inf.
+  Quaternion normalized() const {
+    using std::sqrt;
+    const T n = sqrt(checked_squared_norm("quaternion to normalise"));
+    return Quaternion(w_ / n, x_ / n, y_ / n, z_ / n);
+  }
+  /// Normalises in place; throws as normalized().
+  void normalize() { *this = normalized(); }
+
+  template <typename U>
+  Quaternion<U> cast() const {
+    return Quaternion<U>(static_cast<U>(w_), static_cast<U>(x_), static_cast<U>(y_), static_cast<U>(z_));
+  }
+
+  Quaternion operator-() const { return Quaternion(-w_, -x_, -y_, -z_); }
+  Quaternion& operator+=(const Quaternion& o) {
+    w_ += o.w_, x_ += o.x_, y_ += o.y_, z_ += o.z_;
+    return *this;
+  }
+  Quaternion& operator-=(const Quaternion& o) {
+    w_ -= o.w_, x_ -= o.x_, y_ -= o.y_, z_ -= o.z_;
+    return *this;
+  }
+
+ private:
+  T checked_squared_norm(const char* what) const {
+    detail::require_finite(what, w_, x_, y_, z_);
+    const T n2 = squared_norm();
+    if (!(n2 > T(0))) {
+      throw Error(ErrorCode::zero_norm, std::string(what) + " is zero: it has no inverse and no direction");
+    }
+    return n2;
+  }
+
+  T w_, x_, y_, z_;
+};
+
+/// The Hamilton product a ⊗ b, exactly as printed in the seed (a = [a1..a4], b = [b1..b4]):
+/// [a1b1 − a2b2 − a3b3 − a4b4, a1b2 + a2b1 + a3b4 − a4b3, a1b3 − a2b4 + a3b1 + a4b2,
+///  a1b4 + a2b3 − a3b2 + a4b1]. Not commutative; i·j = k.
+template <typename T>
+Quaternion<T> operator*(const Quaternion<T>& a, const Quaternion<T>& b) {
+  return Quaternion<T>(a.w() * b.w() - a.x() * b.x() - a.y() * b.y() - a.z() * b.z(),
+                       a.w() * b.x() + a.x() * b.w() + a.y() * b.z() - a.z() * b.y(),
+                       a.w() * b.y() - a.x() * b.z() + a.y() * b.w() + a.z() * b.x(),
+                       a.w() * b.z() + a.x() * b.y() - a.y() * b.x() + a.z() * b.w());
+}
+
+template <typename T>
+Quaternion<T> operator+(Quaternion<T> a, const Quaternion<T>& b) {
+  return a += b;
+}
+template <typename T>
+Quaternion<T> operator-(Quaternion<T> a, const Quaternion<T>& b) {
+  return a -= b;
+}
+template <typename T>
+Quaternion<T> operator*(const T& s, const Quaternion<T>& q) {
+  return Quaternion<T>(s * q.w(), s * q.x(), s * q.y(), s * q.z());
+}
+template <typename T>
+Quaternion<T> operator*(const Quaternion<T>& q, const T& s) {
+  return s * q;
+}
+
+/// Exact coefficient-wise equality (use is_approx for tolerances).
+template <typename T>
+bool operator==(const Quaternion<T>& a, const Quaternion<T>& b) {
+  return a.w() == b.w() && a.x() == b.x() && a.y() == b.y() && a.z() == b.z();
+}
+template <typename T>
+bool operator!=(const Quaternion<T>& a, const Quaternion<T>& b) {
+  return !(a == b);
+}
+
+namespace detail {
+/// sin(t)/t, accurate at and near t = 0 (Taylor series below t² ≤ √ε, where its error is < ε²).
+template <typename T>
+T sinc(const T& t) {
+  using std::sin;
+  using std::sqrt;
+  const T t2 = t * t;
+  if (t2 <= sqrt(Eigen::NumTraits<T>::epsilon())) {
+    return T(1) - t2 / T(6) + t2 * t2 / T(120);
+  }
+  return sin(t) / t;
+}
+}  // namespace detail
+
+/// The quaternion exponential exp(w, v) = e^w · (cos‖v‖, sin‖v‖ · v/‖v‖); exact at v = 0.
+template <typename T>
+Quaternion<T> exp(const Quaternion<T>& q) {
+  using std::cos;
+  using std::exp;
+  using std::sqrt;
+  const Vector3<T> v = q.vec();
+  const T angle = sqrt(v.squaredNorm());
+  const T scale = exp(q.w());
+  return Quaternion<T>(scale * cos(angle), (scale * detail::sinc(angle)) * v);
+}
+
+/// The principal quaternion logarithm log q = (ln‖q‖, atan2(‖v‖, w) · v/‖v‖), whose vector part
+/// has norm in [0, π]. Throws Error(zero_norm) for q = 0 and Error(non_finite) for NaN/Inf.
+/// A negative real q has no defined direction; its log takes the x axis: log(−1) = (0, π, 0, 0).
+template <typename T>
+Quaternion<T> log(const Quaternion<T>& q) {
+  using std::atan2;
+  using std::log;
+  using std::sqrt;
+  detail::require_finite("quaternion for log", q.w(), q.x(), q.y(), q.z());
+  const T n2 = q.squared_norm();
+  if (!(n2 > T(0))) {
+    throw Error(ErrorCode::zero_norm, "quaternion for log is zero: log 0 is undefined");
+  }
+  const Vector3<T> v = q.vec();
+  const T vn = sqrt(v.squaredNorm());
+  const T half_log_n2 = log(n2) / T(2);
+  if (vn == T(0)) {
+    if (q.w() < T(0)) {
+      const T pi = T(EIGEN_PI);
+      return Quaternion<T>(half_log_n2, pi, T(0), T(0));
+    }
+    return Quaternion<T>(half_log_n2, T(0), T(0), T(0));
+  }
+  const T angle = atan2(vn, q.w());
+  return Quaternion<T>(half_log_n2, (angle / vn) * v);
+}
+
+}  // namespace quatframe

@@ -1,0 +1,58 @@
+// quatframe representations: unit quaternions as frame rotations ^A_B q (the seed's ①, ②).
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "quaternion.hpp"
+#include "tolerance.hpp"
+
+namespace quatframe {
+
+/// Throws unless q is a finite quaternion with |‖q‖ − 1| ≤ tol: Error(non_finite),
+/// Error(zero_norm) or Error(not_unit), the message naming the norm found.
+template <typename T>
+void check_unit_quaternion(const Quaternion<T>& q, const T& tol = default_tolerance<T>()) {
+  using std::abs;
+  using std::sqrt;
+  detail::require_finite("quaternion", q.w(), q.x(), q.y(), q.z());
+  const T n = sqrt(q.squared_norm());
+  if (n == T(0)) {
+    throw Error(ErrorCode::zero_norm, "quaternion is zero: (0, 0, 0, 0) is no rotation");
+  }
+  if (abs(n - T(1)) > tol) {
+    throw Error(ErrorCode::not_unit, "quaternion norm is " + detail::str(n) + ", not 1 (tolerance " +
+                                         detail::str(tol) + ")");
+  }
+}
+
+/// The sign-canonical form of a rotation quaternion (q and −q are the same rotation):
+/// w > 0, or w = 0 and the first non-zero of x, y, z positive.
+template <typename T>
+Quaternion<T> canonical(const Quaternion<T>& q) {
+  const bool flip = q.w() < T(0) ||
+                    (q.w() == T(0) && (q.x() < T(0) || (q.x() == T(0) && (q.y() < T(0) ||
+                                                                          (q.y() == T(0) && q.z() < T(0))))));
+  return flip ? -q : q;
+}
+
+/// q ⊗ (0, v) ⊗ q*, the seed's ②, for a unit q (not checked). For a frame rotation q = ^A_B q
+/// it carries the coordinates ^A v of a vector to ^B v. Evaluated as
+/// v + 2w(u × v) + 2u × (u × v) with u the vector part: 15 multiplications, same result.
+template <typename T, typename Derived>
+Vector3<T> transform(const Quaternion<T>& q, const Eigen::MatrixBase<Derived>& v) {
+  const Vector3<T> u = q.vec();
+  const Vector3<T> vv = v;
+  const Vector3<T> t = T(2) * u.cross(vv);
+  return vv + q.w() * t + u.cross(t);
+}
+
+/// True when a and b are the same rotation within tol: ‖a ∓ b‖∞ ≤ tol for one of the signs.
+template <typename T>
+bool is_same_rotation(const Quaternion<T>& a, const Quaternion<T>& b, const T& tol) {
+  const Vector4<T> d1 = a.wxyz() - b.wxyz();
+  const Vector4<T> d2 = a.wxyz() + b.wxyz();
+  return d1.cwiseAbs().maxCoeff() <= tol || d2.cwiseAbs().maxCoeff() <= tol;
+}
+
+}  // namespace quatframe

@@ -1,0 +1,51 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+
+# One binary for the library's unit, conformance and property tests.
+add_executable(quatframe_tests
+  seed_conformance_test.cpp
+  quaternion_test.cpp
+  representations_test.cpp
+  euler_test.cpp
+  frame_rotation_test.cpp
+  properties_test.cpp)
+target_link_libraries(quatframe_tests PRIVATE quatframe::quatframe GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
+target_compile_options(quatframe_tests PRIVATE ${QUATFRAME_WARNINGS})
+include(GoogleTest)
+gtest_discover_tests(quatframe_tests DISCOVERY_TIMEOUT 60)
+
+# Compile-only checks: programs that must compile, and programs that must NOT (with the reason).
+get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+set(_static_flags -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include -I${_eigen_inc})
+function(quatframe_static_test name source)
+  cmake_parse_arguments(ARG "" "EXPECT_ERROR" "DEFINES" ${ARGN})
+  add_test(NAME static.${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DCOMPILER=${CMAKE_CXX_COMPILER}
+      "-DFLAGS=${_static_flags}"
+      "-DDEFINES=${ARG_DEFINES}"
+      -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/static/${source}
+      "-DEXPECT_ERROR=${ARG_EXPECT_ERROR}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/static/check_compile.cmake)
+endfunction()
+quatframe_static_test(frames_chain_compiles frame_chain.cpp)
+quatframe_static_test(mismatched_product_fails frame_chain.cpp
+  DEFINES QUATFRAME_MISMATCHED_PRODUCT EXPECT_ERROR "frames do not chain")
+quatframe_static_test(mismatched_assignment_fails frame_chain.cpp
+  DEFINES QUATFRAME_MISMATCHED_ASSIGNMENT EXPECT_ERROR "FrameRotation<.*C.*A")
+quatframe_static_test(inverse_is_not_same_type_fails frame_chain.cpp
+  DEFINES QUATFRAME_INVERSE_AS_SAME_TYPE EXPECT_ERROR "conversion from|cannot convert|no viable conversion")
+
+# The installed package, used by a consumer project as a user would.
+add_test(NAME install.consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+    -DCONSUMER_DIR=${PROJECT_SOURCE_DIR}/examples/consumer
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
+
+if(QUATFRAME_BUILD_TOOLS)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,163 @@
+// Euler angles, all 12 sequences, intrinsic and extrinsic. The reference is a product of
+// elementary matrices written out here, independent of the quaternion code under test.
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+
+#include "test_helpers.hpp"
+
+namespace {
+
+using quatframe::EulerFrame;
+using quatframe::EulerSequence;
+using Q = quatframe::Quaternion<double>;
+using V = quatframe::Vector3<double>;
+using M = quatframe::Matrix3<double>;
+const double pi = std::acos(-1.0);
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+const char* const kSequences[] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
+                                  "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
+
+/// The usual right-handed elementary (active) rotation about basis axis 0, 1 or 2.
+M elementary(int axis, double t) {
+  const double c = std::cos(t), s = std::sin(t);
+  M m;
+  if (axis == 0) m << 1, 0, 0, 0, c, -s, 0, s, c;
+  if (axis == 1) m << c, 0, s, 0, 1, 0, -s, 0, c;
+  if (axis == 2) m << c, -s, 0, s, c, 0, 0, 0, 1;
+  return m;
+}
+
+/// ^A_B M by the definition: intrinsic ^B_A M = R1 R2 R3, extrinsic ^B_A M = R3 R2 R1.
+M reference_A_B(const V& a, EulerSequence s, EulerFrame f) {
+  const M r1 = elementary(s.axis(0), a(0)), r2 = elementary(s.axis(1), a(1)), r3 = elementary(s.axis(2), a(2));
+  const M B_A = f == EulerFrame::intrinsic ? M(r1 * r2 * r3) : M(r3 * r2 * r1);
+  return B_A.transpose();
+}
+
+struct Case {
+  std::string name;
+  EulerFrame frame;
+};
+
+std::vector<Case> all_cases() {
+  std::vector<Case> out;
+  for (const char* s : kSequences) {
+    out.push_back({s, EulerFrame::intrinsic});
+    out.push_back({s, EulerFrame::extrinsic});
+  }
+  return out;
+}
+
+std::string label(const Case& c) {
+  return c.name + (c.frame == EulerFrame::intrinsic ? " intrinsic" : " extrinsic");
+}
+
+TEST(Euler, SequenceParsing) {
+  EXPECT_EQ(EulerSequence::parse("zyx"), EulerSequence::zyx());
+  EXPECT_EQ(EulerSequence::parse("ZXZ").name(), "zxz");
+  EXPECT_TRUE(EulerSequence::parse("zxz").is_proper());
+  EXPECT_FALSE(EulerSequence::zyx().is_proper());
+  for (const char* bad : {"", "zy", "zzx", "xyy", "abc", "zyxz", "x y"}) {
+    try {
+      (void)EulerSequence::parse(bad);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const quatframe::Error& e) {
+      EXPECT_EQ(e.code(), quatframe::ErrorCode::unknown_sequence);
+      EXPECT_NE(std::string(e.what()).find(std::string("'") + bad + "'"), std::string::npos);
+    }
+  }
+}
+
+TEST(Euler, FromAnglesMatchesElementaryProducts) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-pi, pi);
+  for (const Case& c : all_cases()) {
+    const auto seq = EulerSequence::parse(c.name);
+    for (int i = 0; i < 200; ++i) {
+      const V a(u(rng), u(rng), u(rng));
+      EXPECT_TRUE(qf_test::near_mat(quatframe::matrix_from_euler(a, seq, c.frame), reference_A_B(a, seq, c.frame), 8 * eps))
+          << label(c);
+    }
+  }
+}
+
+TEST(Euler, ToAnglesRecoversAnglesInsideTheRanges) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-pi * 0.999, pi * 0.999);
+  std::uniform_real_distribution<double> tb(-pi / 2 * 0.999, pi / 2 * 0.999);
+  std::uniform_real_distribution<double> pe(pi * 0.001, pi * 0.999);
+  for (const Case& c : all_cases()) {
+    const auto seq = EulerSequence::parse(c.name);
+    for (int i = 0; i < 300; ++i) {
+      const V a(u(rng), seq.is_proper() ? pe(rng) : tb(rng), u(rng));
+      const M ref = reference_A_B(a, seq, c.frame);
+      const auto e = quatframe::euler_from_quaternion(quatframe::quaternion_from_matrix(ref), seq, c.frame);
+      EXPECT_FALSE(e.gimbal_lock);
+      EXPECT_TRUE(qf_test::near_mat(e.angles, a, 1e-12)) << label(c);
+      EXPECT_TRUE(qf_test::near_mat(reference_A_B(e.angles, seq, c.frame), ref, 8 * eps)) << label(c);
+    }
+  }
+}
+
+TEST(Euler, GimbalLockEverySequenceBothSingularities) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-pi, pi);
+  for (const Case& c : all_cases()) {
+    const auto seq = EulerSequence::parse(c.name);
+    const std::vector<double> locks = seq.is_proper() ? std::vector<double>{0.0, pi} : std::vector<double>{-pi / 2, pi / 2};
+    for (double middle : locks) {
+      for (int i = 0; i < 50; ++i) {
+        const V a(u(rng), middle, u(rng));
+        const M ref = reference_A_B(a, seq, c.frame);
+        const auto e = quatframe::euler_from_quaternion(quatframe::quaternion_from_euler(a, seq, c.frame), seq, c.frame);
+        EXPECT_TRUE(e.gimbal_lock) << label(c) << " middle " << middle;
+        EXPECT_EQ(e.angles(2), 0.0) << label(c);
+        EXPECT_EQ(e.angles(1), middle) << label(c);
+        EXPECT_GT(e.angles(0), -pi);
+        EXPECT_LE(e.angles(0), pi);
+        EXPECT_TRUE(qf_test::near_mat(reference_A_B(e.angles, seq, c.frame), ref, 16 * eps)) << label(c);
+      }
+    }
+  }
+}
+
+TEST(Euler, NearGimbalLockStillRebuildsToFullPrecision) {
+  std::mt19937_64 rng(10);
+  std::uniform_real_distribution<double> u(-pi, pi);
+  for (const Case& c : all_cases()) {
+    const auto seq = EulerSequence::parse(c.name);
+    const double lock = seq.is_proper() ? 0.0 : pi / 2;
+    for (double delta : {1e-13, 1e-11, 1e-9, 1e-7, 1e-5}) {
+      for (double middle : {lock + delta, seq.is_proper() ? pi - delta : -lock + delta}) {
+        const V a(u(rng), middle, u(rng));
+        const M ref = reference_A_B(a, seq, c.frame);
+        const auto e = quatframe::euler_from_quaternion(quatframe::quaternion_from_euler(a, seq, c.frame), seq, c.frame);
+        EXPECT_FALSE(e.gimbal_lock) << label(c) << " delta " << delta;
+        EXPECT_TRUE(qf_test::near_mat(reference_A_B(e.angles, seq, c.frame), ref, 16 * eps)) << label(c) << " " << delta;
+      }
+    }
+  }
+}
+
+TEST(Euler, SeedSequenceAndExtrinsicEquivalence) {
+  // Intrinsic zyx (r, β, α) is extrinsic xyz (α, β, r).
+  const V a(0.4, -1.1, 2.5);
+  const Q intrinsic = quatframe::quaternion_from_euler(a, EulerSequence::zyx(), EulerFrame::intrinsic);
+  const Q extrinsic = quatframe::quaternion_from_euler(V(a(2), a(1), a(0)), EulerSequence::parse("xyz"),
+                                                       EulerFrame::extrinsic);
+  EXPECT_TRUE(qf_test::near_quat(intrinsic, extrinsic, 4 * eps));
+}
+
+TEST(Euler, NonFiniteAnglesAreRejected) {
+  try {
+    (void)quatframe::quaternion_from_euler(V(0, std::nan(""), 0), EulerSequence::zyx(), EulerFrame::intrinsic);
+    FAIL();
+  } catch (const quatframe::Error& e) {
+    EXPECT_EQ(e.code(), quatframe::ErrorCode::non_finite);
+  }
+}
+
+}  // namespace

@@ -1,0 +1,108 @@
+// The frame layer: FrameRotation<To, From, T> and relative_rotation, for float and double.
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include "test_helpers.hpp"
+
+namespace {
+
+using quatframe::EulerFrame;
+using quatframe::EulerSequence;
+using quatframe::FrameRotation;
+
+struct World {};
+struct Body {};
+struct Camera {};
+
+template <typename T>
+class FrameRotationTest : public ::testing::Test {};
+using Scalars = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(FrameRotationTest, Scalars);
+
+template <typename T>
+double tol() {
+  return 16 * static_cast<double>(std::numeric_limits<T>::epsilon());
+}
+
+TYPED_TEST(FrameRotationTest, TypesChainAndInvert) {
+  using T = TypeParam;
+  using V = quatframe::Vector3<T>;
+  const auto Body_from_World = FrameRotation<Body, World, T>::from_axis_angle(V(0, 0, 1), T(0.3));
+  const auto Camera_from_Body = FrameRotation<Camera, Body, T>::from_axis_angle(V(1, 0, 0), T(-1.2));
+  const auto Camera_from_World = Camera_from_Body * Body_from_World;
+  static_assert(std::is_same_v<std::decay_t<decltype(Camera_from_World)>, FrameRotation<Camera, World, T>>);
+  static_assert(std::is_same_v<decltype(Camera_from_World.inverse()), FrameRotation<World, Camera, T>>);
+  // A vector carried World → Body → Camera equals the composition applied once.
+  const V v_in_World(T(0.2), T(-1.5), T(3));
+  EXPECT_TRUE(qf_test::near_mat(Camera_from_World * v_in_World, Camera_from_Body * (Body_from_World * v_in_World),
+                                tol<T>() * 4));
+  EXPECT_TRUE(qf_test::near_mat(Camera_from_World.inverse() * (Camera_from_World * v_in_World), v_in_World,
+                                tol<T>() * 4));
+  EXPECT_TRUE(qf_test::near_mat(Camera_from_World.matrix(), Camera_from_Body.matrix() * Body_from_World.matrix(),
+                                tol<T>()));
+}
+
+TYPED_TEST(FrameRotationTest, NamedConstructorsAgree) {
+  using T = TypeParam;
+  using V = quatframe::Vector3<T>;
+  using Q = quatframe::Quaternion<T>;
+  // Body = World turned 90° about World's z: the seed's ① (cos 45°, 0, 0, −sin 45°).
+  const T h = std::sqrt(T(2)) / 2;
+  const T right = T(EIGEN_PI) / 2;
+  const auto r_aa = FrameRotation<Body, World, T>::from_axis_angle(V(0, 0, 1), right);
+  const auto r_q = FrameRotation<Body, World, T>::from_quaternion(Q(h, 0, 0, -h));
+  quatframe::Matrix3<T> m;
+  m << 0, 1, 0, -1, 0, 0, 0, 0, 1;
+  const auto r_m = FrameRotation<Body, World, T>::from_matrix(m);
+  const auto r_rv = FrameRotation<Body, World, T>::from_rotation_vector(V(0, 0, right));
+  const auto r_e = FrameRotation<Body, World, T>::from_euler(V(right, 0, 0), EulerSequence::zyx(), EulerFrame::intrinsic);
+  for (const auto& r : {r_q, r_m, r_rv, r_e}) {
+    EXPECT_TRUE(quatframe::is_approx(r, r_aa, T(tol<T>())));
+  }
+  EXPECT_NEAR(r_aa.to_axis_angle().angle, right, tol<T>());
+  EXPECT_TRUE(qf_test::near_mat(r_aa.to_rotation_vector(), V(0, 0, right), tol<T>() * 2));
+  const auto e = r_aa.to_euler(EulerSequence::zyx(), EulerFrame::intrinsic);
+  EXPECT_TRUE(qf_test::near_mat(e.angles, V(right, 0, 0), tol<T>() * 2));
+  EXPECT_FALSE(e.gimbal_lock);
+}
+
+TYPED_TEST(FrameRotationTest, ConstructorsValidate) {
+  using T = TypeParam;
+  using Q = quatframe::Quaternion<T>;
+  using R = FrameRotation<Body, World, T>;
+  EXPECT_THROW((void)R::from_quaternion(Q(0, 0, 0, 0)), quatframe::Error);
+  EXPECT_THROW((void)R::from_quaternion(Q(2, 0, 0, 0)), quatframe::Error);
+  EXPECT_THROW((void)R::from_quaternion(Q(std::numeric_limits<T>::quiet_NaN(), 0, 0, 0)), quatframe::Error);
+  // Inside the tolerance: accepted and normalised exactly.
+  const R r = R::from_quaternion(Q(T(1) + quatframe::default_tolerance<T>() / 2, 0, 0, 0));
+  EXPECT_EQ(r.quaternion(), Q(1, 0, 0, 0));
+  EXPECT_THROW((void)R::from_axis_angle(quatframe::Vector3<T>(0, 0, 0), T(1)), quatframe::Error);
+  EXPECT_THROW((void)R::from_matrix(quatframe::Matrix3<T>::Zero()), quatframe::Error);
+}
+
+TYPED_TEST(FrameRotationTest, CastKeepsFrames) {
+  using T = TypeParam;
+  const auto r = FrameRotation<Body, World, T>::from_axis_angle(quatframe::Vector3<T>(0, 1, 0), T(0.5));
+  const FrameRotation<Body, World, long double> wide = r.template cast<long double>();
+  EXPECT_NEAR(static_cast<double>(wide.quaternion().y()), static_cast<double>(r.quaternion().y()), 0.0);
+}
+
+TEST(RelativeRotation, AxisInGlobalAndInFirst) {
+  using V = quatframe::Vector3<double>;
+  // A = World turned 90° about x; B = A turned 0.7 rad about A's own y.
+  const auto A_from_World = FrameRotation<Body, World>::from_axis_angle(V(1, 0, 0), std::acos(-1.0) / 2);
+  const auto B_from_A = FrameRotation<Camera, Body>::from_axis_angle(V(0, 1, 0), 0.7);
+  const auto World_from_A = A_from_World.inverse();
+  const auto World_from_B = (B_from_A * A_from_World).inverse();
+  const auto rel = quatframe::relative_rotation(World_from_A, World_from_B);
+  EXPECT_NEAR(rel.angle, 0.7, 1e-15);
+  EXPECT_TRUE(qf_test::near_mat(rel.axis_in_first, V(0, 1, 0), 1e-15));
+  // A's y written in World: World_from_A · (0, 1, 0) = (0, 0, 1).
+  EXPECT_TRUE(qf_test::near_mat(rel.axis_in_global, V(0, 0, 1), 1e-15));
+  const auto same = quatframe::relative_rotation(World_from_A, World_from_A);
+  EXPECT_EQ(same.angle, 0.0);
+  EXPECT_EQ(same.axis_in_global, V(1, 0, 0));
+}
+
+}  // namespace
