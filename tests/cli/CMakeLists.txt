@@ -1,1 +1,104 @@
-# cli tests
+# The command-line tool, run as a user runs it. Each test: arguments, the expected exit code,
+# regexes for stdout / stderr. NAME RC [STDIN file] [OUT regex] [ERR regex] [EXACT file] ARGS ...
+set(QF $<TARGET_FILE:quatframe_tool>)
+set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+function(cli_test name)
+  cmake_parse_arguments(T "" "RC;STDIN;OUT;ERR;EXACT" "ARGS" ${ARGN})
+  set(defs -DEXPECT_RC=${T_RC})
+  if(T_STDIN)
+    list(APPEND defs -DSTDIN_FILE=${DATA}/${T_STDIN})
+  endif()
+  if(DEFINED T_OUT)
+    list(APPEND defs "-DSTDOUT_REGEX=${T_OUT}")
+  endif()
+  if(DEFINED T_ERR)
+    list(APPEND defs "-DSTDERR_REGEX=${T_ERR}")
+  endif()
+  if(T_EXACT)
+    list(APPEND defs -DSTDOUT_EXACT_FILE=${DATA}/${T_EXACT})
+  endif()
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake -- ${QF} ${T_ARGS})
+endfunction()
+
+set(N "-?[0-9.]+(e-?[0-9]+)?")  # one number
+
+# --help and --version
+cli_test(help RC 0 OUT "convert" ARGS --help)
+cli_test(convert_help RC 0 OUT "axis-angle" ARGS convert --help)
+cli_test(version RC 0 OUT "^quatframe ${PROJECT_VERSION}\n$" ARGS --version)
+cli_test(no_subcommand RC nonzero ERR "^quatframe: " ARGS)
+
+# The main job: the seed's worked example, every line of it compared.
+cli_test(example RC 0 EXACT example.txt ARGS example)
+cli_test(example_json RC 0 OUT "\"q_B_C\": \\[\n +0.5,\n +-0.5,\n +-0.5,\n +0.5\n +\\]" ARGS example --json)
+cli_test(example_json_gimbal RC 0 OUT "\"gimbal_lock\": true" ARGS example --json)
+
+# The issue's acceptance line: ^B_C q from the seed's ⑤, and the reverse reports the lock.
+cli_test(euler_to_quat_seed RC 0 OUT "^0.5 -0.5 -0.5 0.5\n$"
+  ARGS convert --from euler --seq zyx --intrinsic --degrees --to quat -- -90 90 0)
+cli_test(euler_to_quat_seed_no_dashes RC 0 OUT "^0.5 -0.5 -0.5 0.5\n$"
+  ARGS convert --from euler --seq zyx --intrinsic --degrees --to quat -90 90 0)
+cli_test(quat_to_euler_gimbal RC 0 OUT "^-90 90 0  # gimbal lock"
+  ARGS convert --from quat --to euler --seq zyx --intrinsic --degrees -- 0.5 -0.5 -0.5 0.5)
+cli_test(quat_to_euler_gimbal_json RC 0
+  OUT "^\\{\"euler\":\\{\"angles\":\\[-90.0,90.0,0.0\\],\"gimbal_lock\":true,\"intrinsic\":true,\"seq\":\"zyx\"\\}\\}\n$"
+  ARGS convert --from quat --to euler --seq zyx --intrinsic --degrees --json -- 0.5 -0.5 -0.5 0.5)
+cli_test(euler_extrinsic RC 0 OUT "^0.5 -0.5 -0.5 0.5\n$"
+  ARGS convert --from euler --seq xyz --extrinsic --degrees --to quat -- 0 90 -90)
+
+# Each format, with the seed's values (B = A turned 90° about z; ^A_B q = (√2/2, 0, 0, −√2/2)).
+cli_test(axis_angle_to_quat RC 0 OUT "^0.7071067811865476 0 0 -0.7071067811865476\n$"
+  ARGS convert --from axis-angle --to quat --degrees 0 0 1 90)
+cli_test(quat_to_axis_angle RC 0 OUT "^0 0 1 90\n$"
+  ARGS convert --from quat --to axis-angle --degrees 0.7071067811865476 0 0 -0.7071067811865476)
+cli_test(matrix_to_quat RC 0 OUT "^0.5 -0.5 -0.5 0.5\n$" ARGS convert --from matrix --to quat -- 0 0 -1 1 0 0 0 -1 0)
+cli_test(quat_to_matrix RC 0 OUT "^${N} 1 0 -1 ${N} 0 0 0 1\n$"
+  ARGS convert --from quat --to matrix 0.7071067811865476 0 0 -0.7071067811865476)
+cli_test(quat_to_matrix_json RC 0 OUT "^\\{\"matrix\":\\[\\[${N},1.0,0.0\\],\\[-1.0,${N},0.0\\],\\[0.0,0.0,1.0\\]\\]\\}\n$"
+  ARGS convert --from quat --to matrix --json 0.7071067811865476 0 0 -0.7071067811865476)
+cli_test(rotvec_to_quat_json RC 0 OUT "^\\{\"quat\":\\[0.7071067811865476,0.0,0.0,-0.7071067811865476\\]\\}\n$"
+  ARGS convert --from rotvec --to quat --json --degrees 0 0 90)
+cli_test(quat_to_rotvec RC 0 OUT "^0 0 1.5707963267948966\n$"
+  ARGS convert --from quat --to rotvec 0.7071067811865476 0 0 -0.7071067811865476)
+cli_test(axis_angle_json RC 0 OUT "^\\{\"axis_angle\":\\{\"angle\":90.0,\"axis\":\\[0.0,0.0,1.0\\]\\}\\}\n$"
+  ARGS convert --from quat --to axis-angle --degrees --json 0.7071067811865476 0 0 -0.7071067811865476)
+cli_test(output_quat_is_canonical RC 0 OUT "^0.5 0.5 0.5 0.5\n$" ARGS convert --from quat --to quat -- -0.5 -0.5 -0.5 -0.5)
+cli_test(tiny_rotvec RC 0 OUT "^1 0 0 1e-12\n$" ARGS convert --from rotvec --to axis-angle 1e-12 0 0)
+cli_test(commas RC 0 OUT "^0.5 -0.5 -0.5 0.5\n$" ARGS convert --from quat --to quat "0.5,-0.5,-0.5,0.5")
+
+# Streaming: one line out per line in; blank and comment lines pass through.
+cli_test(stream RC 0 STDIN stream_ok.txt EXACT stream_ok.out ARGS convert --from euler --seq zyx --intrinsic --degrees --to quat)
+cli_test(stream_json RC 0 STDIN stream_ok.txt OUT "^\\{\"quat\":\\[1.0,0.0,0.0,0.0\\]\\}\n# the seed's C from B\n\\{\"quat\":\\[0.5,-0.5,-0.5,0.5\\]\\}\n\n"
+  ARGS convert --from euler --seq zyx --intrinsic --degrees --to quat --json)
+# A bad line: its number on stderr, every earlier result already on stdout.
+cli_test(stream_bad_line RC nonzero STDIN stream_bad.txt OUT "^1 0 0 0\n0.5 -0.5 -0.5 0.5\n$"
+  ERR "^quatframe: line 3: value 2 'zero' is not a number\n$" ARGS convert --from quat --to quat)
+cli_test(stream_bad_count RC nonzero STDIN stream_bad_count.txt OUT "^1 0 0 0\n$"
+  ERR "^quatframe: line 2: expected 4 values for quat \\(w x y z\\), got 3\n$" ARGS convert --from quat --to quat)
+cli_test(stream_bad_rotation RC nonzero STDIN stream_bad_matrix.txt OUT "^1 0 0 0\n$"
+  ERR "^quatframe: line 2: matrix has determinant -1: a reflection, not a rotation\n$" ARGS convert --from matrix --to quat)
+
+# Bad input: one line naming the problem, non-zero exit.
+cli_test(bad_word RC nonzero ERR "^quatframe: value 3 'abc' is not a number\n$" ARGS convert --from quat --to quat 1 0 abc 0)
+cli_test(bad_count RC nonzero ERR "expected 9 values for matrix" ARGS convert --from matrix --to quat 1 0 0 0)
+cli_test(bad_nan RC nonzero ERR "^quatframe: value 2 'nan' is not finite\n$" ARGS convert --from quat --to quat 1 nan 0 0)
+cli_test(bad_inf RC nonzero ERR "value 4 'inf' is not finite" ARGS convert --from axis-angle --to quat 1 0 0 inf)
+cli_test(bad_huge RC nonzero ERR "value 1 '1e99999' is out of range" ARGS convert --from rotvec --to quat 1e99999 0 0)
+cli_test(bad_zero_quat RC nonzero ERR "^quatframe: quaternion is zero" ARGS convert --from quat --to matrix 0 0 0 0)
+cli_test(bad_nonunit_quat RC nonzero ERR "^quatframe: quaternion norm is 2, not 1" ARGS convert --from quat --to matrix 2 0 0 0)
+cli_test(bad_seed_matrix RC nonzero ERR "^quatframe: matrix has determinant -1: a reflection, not a rotation\n$"
+  ARGS convert --from matrix --to quat -- 0 0 -1 1 0 0 0 1 0)
+cli_test(bad_scaled_matrix RC nonzero ERR "^quatframe: matrix is not orthonormal" ARGS convert --from matrix --to quat 2 0 0 0 2 0 0 0 2)
+cli_test(bad_zero_axis RC nonzero ERR "^quatframe: axis is \\(0, 0, 0\\)" ARGS convert --from axis-angle --to quat 0 0 0 1)
+cli_test(bad_format RC nonzero ERR "^quatframe: unknown format 'quaternion' for --from" ARGS convert --from quaternion --to quat 1 0 0 0)
+cli_test(bad_sequence RC nonzero ERR "^quatframe: unknown Euler sequence 'zzx'"
+  ARGS convert --from quat --to euler --seq zzx --intrinsic 1 0 0 0)
+cli_test(euler_needs_seq RC nonzero ERR "^quatframe: euler needs --seq" ARGS convert --from quat --to euler --intrinsic 1 0 0 0)
+cli_test(euler_needs_frame RC nonzero ERR "^quatframe: euler needs exactly one of --intrinsic or --extrinsic"
+  ARGS convert --from quat --to euler --seq zyx 1 0 0 0)
+cli_test(euler_both_frames RC nonzero ERR "^quatframe: --intrinsic excludes --extrinsic"
+  ARGS convert --from quat --to euler --seq zyx --intrinsic --extrinsic 1 0 0 0)
+cli_test(seq_without_euler RC nonzero ERR "apply only to euler" ARGS convert --from quat --to quat --seq zyx 1 0 0 0)
+cli_test(missing_to RC nonzero ERR "^quatframe: --to is required" ARGS convert --from quat 1 0 0 0)
+cli_test(tolerance_option RC nonzero ERR "norm is 1.00001, not 1 \\(tolerance 1e-09\\)"
+  ARGS convert --from quat --to quat --tolerance 1e-9 1.00001 0 0 0)

@@ -2,7 +2,8 @@
 #pragma once
 
 #include <cmath>
-#include <sstream>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <type_traits>
 
@@ -40,11 +41,15 @@ bool is_finite(const T& x) {
   return std::isfinite(v);
 }
 
+/// The shortest %g text that reads back as the same double (v rounded to double).
 inline std::string format_number(long double v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << static_cast<double>(v);
-  return out.str();
+  const double d = static_cast<double>(v);
+  char buf[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, d);
+    if (std::strtod(buf, nullptr) == d) break;
+  }
+  return buf;
 }
 
 template <typename T>

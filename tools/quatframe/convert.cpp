@@ -1,0 +1,195 @@
+#include "convert.hpp"
+
+#include <cmath>
+#include <istream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <quatframe/quatframe.hpp>
+
+namespace quatframe::tool {
+namespace {
+
+using Q = Quaternion<Real>;
+using V = Vector3<Real>;
+using M = Matrix3<Real>;
+
+constexpr Real kPi = 3.141592653589793238462643383279502884L;
+
+Real to_radians(const ConvertOptions& o, Real a) { return o.degrees ? a * (kPi / 180) : a; }
+Real from_radians(const ConvertOptions& o, Real a) { return o.degrees ? a * (180 / kPi) : a; }
+
+std::size_t value_count(Format f) {
+  switch (f) {
+    case Format::quat: return 4;
+    case Format::matrix: return 9;
+    case Format::axis_angle: return 4;
+    case Format::rotvec: return 3;
+    case Format::euler: return 3;
+  }
+  return 0;
+}
+
+const char* value_names(Format f) {
+  switch (f) {
+    case Format::quat: return "quat (w x y z)";
+    case Format::matrix: return "matrix (9 entries, row by row)";
+    case Format::axis_angle: return "axis-angle (ax ay az angle)";
+    case Format::rotvec: return "rotvec (rx ry rz)";
+    case Format::euler: return "euler (3 angles in the order applied)";
+  }
+  return "";
+}
+
+/// ^A_B q from the input values, validated by the library.
+Q read_rotation(const ConvertOptions& o, const std::vector<Real>& v) {
+  if (v.size() != value_count(o.from)) {
+    throw InputError(fmt::format("expected {} values for {}, got {}", value_count(o.from), value_names(o.from), v.size()));
+  }
+  switch (o.from) {
+    case Format::quat: {
+      const Q q(v[0], v[1], v[2], v[3]);
+      check_unit_quaternion(q, o.tolerance);
+      return q.normalized();
+    }
+    case Format::matrix: {
+      M m;
+      m << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
+      return quaternion_from_matrix(m, o.tolerance);
+    }
+    case Format::axis_angle:
+      return quaternion_from_axis_angle(V(v[0], v[1], v[2]), to_radians(o, v[3]), o.tolerance);
+    case Format::rotvec:
+      return quaternion_from_rotation_vector(V(to_radians(o, v[0]), to_radians(o, v[1]), to_radians(o, v[2])));
+    case Format::euler:
+      return quaternion_from_euler(V(to_radians(o, v[0]), to_radians(o, v[1]), to_radians(o, v[2])), *o.sequence, *o.frame);
+  }
+  throw InputError("unknown input format");
+}
+
+std::vector<double> doubles(std::initializer_list<Real> values) {
+  std::vector<double> out;
+  for (Real v : values) {
+    const double d = static_cast<double>(v);
+    out.push_back(d == 0 ? 0.0 : d);
+  }
+  return out;
+}
+
+std::string text_line(std::initializer_list<Real> values) {
+  std::string out;
+  for (Real v : values) {
+    if (!out.empty()) out += ' ';
+    out += number(v);
+  }
+  return out;
+}
+
+std::string write_rotation(const ConvertOptions& o, const Q& q_in) {
+  const Q q = canonical(q_in);
+  switch (o.to) {
+    case Format::quat:
+      if (o.json) return nlohmann::json{{"quat", doubles({q.w(), q.x(), q.y(), q.z()})}}.dump();
+      return text_line({q.w(), q.x(), q.y(), q.z()});
+    case Format::matrix: {
+      const M m = matrix_from_quaternion(q);
+      if (o.json) {
+        return nlohmann::json{{"matrix", {doubles({m(0, 0), m(0, 1), m(0, 2)}), doubles({m(1, 0), m(1, 1), m(1, 2)}),
+                                          doubles({m(2, 0), m(2, 1), m(2, 2)})}}}
+            .dump();
+      }
+      return text_line({m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)});
+    }
+    case Format::axis_angle: {
+      const AxisAngle<Real> aa = axis_angle_from_quaternion(q);
+      const Real angle = from_radians(o, aa.angle);
+      if (o.json) {
+        return nlohmann::json{{"axis_angle", {{"axis", doubles({aa.axis.x(), aa.axis.y(), aa.axis.z()})},
+                                              {"angle", doubles({angle})[0]}}}}
+            .dump();
+      }
+      return text_line({aa.axis.x(), aa.axis.y(), aa.axis.z(), angle});
+    }
+    case Format::rotvec: {
+      const V r = rotation_vector_from_quaternion(q);
+      const Real x = from_radians(o, r.x()), y = from_radians(o, r.y()), z = from_radians(o, r.z());
+      if (o.json) return nlohmann::json{{"rotvec", doubles({x, y, z})}}.dump();
+      return text_line({x, y, z});
+    }
+    case Format::euler: {
+      const EulerAngles<Real> e = euler_from_quaternion(q, *o.sequence, *o.frame);
+      const Real a = from_radians(o, e.angles(0)), b = from_radians(o, e.angles(1)), c = from_radians(o, e.angles(2));
+      if (o.json) {
+        return nlohmann::json{{"euler",
+                               {{"seq", o.sequence->name()},
+                                {"intrinsic", *o.frame == EulerFrame::intrinsic},
+                                {"angles", doubles({a, b, c})},
+                                {"gimbal_lock", e.gimbal_lock}}}}
+            .dump();
+      }
+      std::string line = text_line({a, b, c});
+      if (e.gimbal_lock) line += "  # gimbal lock: first and third axes coincide, third angle set to 0";
+      return line;
+    }
+  }
+  throw InputError("unknown output format");
+}
+
+void write_all(std::FILE* out, const std::string& s) {
+  if (!s.empty() && std::fwrite(s.data(), 1, s.size(), out) != s.size()) {
+    throw InputError("cannot write the output");
+  }
+}
+
+}  // namespace
+
+Format parse_format(const std::string& name, const char* option) {
+  if (name == "quat") return Format::quat;
+  if (name == "matrix") return Format::matrix;
+  if (name == "axis-angle") return Format::axis_angle;
+  if (name == "rotvec") return Format::rotvec;
+  if (name == "euler") return Format::euler;
+  throw InputError(fmt::format("unknown format '{}' for {}: use quat, matrix, axis-angle, rotvec or euler", name, option));
+}
+
+void check_options(const ConvertOptions& o) {
+  const bool euler = o.from == Format::euler || o.to == Format::euler;
+  if (euler && !o.sequence) throw InputError("euler needs --seq, one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz");
+  if (euler && !o.frame) throw InputError("euler needs exactly one of --intrinsic or --extrinsic");
+  if (!euler && (o.sequence || o.frame)) throw InputError("--seq, --intrinsic and --extrinsic apply only to euler");
+  if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) throw InputError("--tolerance must be a positive number");
+}
+
+std::string convert_one(const ConvertOptions& options, const std::vector<Real>& values) {
+  return write_rotation(options, read_rotation(options, values));
+}
+
+void convert_stream(const ConvertOptions& options, std::istream& in, std::FILE* out) {
+  std::string line;
+  std::string buffer;
+  buffer.reserve(1 << 16);
+  std::size_t line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    try {
+      if (is_blank_or_comment(line)) {
+        buffer += line;
+      } else {
+        buffer += convert_one(options, parse_numbers(std::string_view(line)));
+      }
+    } catch (const std::exception& e) {
+      write_all(out, buffer);
+      std::fflush(out);
+      throw InputError(fmt::format("line {}: {}", line_number, e.what()));
+    }
+    buffer += '\n';
+    if (buffer.size() >= (1 << 16) - 512) {
+      write_all(out, buffer);
+      buffer.clear();
+    }
+  }
+  write_all(out, buffer);
+  std::fflush(out);
+}
+
+}  // namespace quatframe::tool

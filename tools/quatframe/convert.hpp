@@ -1,0 +1,43 @@
+// quatframe tool: `quatframe convert`, one rotation from one representation to another.
+#pragma once
+
+#include <cstdio>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <quatframe/euler.hpp>
+
+#include "text.hpp"
+
+namespace quatframe::tool {
+
+enum class Format { quat, matrix, axis_angle, rotvec, euler };
+
+/// Parses "quat", "matrix", "axis-angle", "rotvec" or "euler"; throws InputError naming `option`.
+Format parse_format(const std::string& name, const char* option);
+
+struct ConvertOptions {
+  Format from = Format::quat;
+  Format to = Format::quat;
+  std::optional<EulerSequence> sequence;  // required when either side is euler
+  std::optional<EulerFrame> frame;        // intrinsic or extrinsic, required with it
+  bool degrees = false;                   // angles in and out in degrees
+  bool json = false;                      // one JSON object per rotation
+  Real tolerance = default_tolerance<Real>();
+};
+
+/// Checks that the Euler settings are there exactly when a side is euler; throws InputError.
+void check_options(const ConvertOptions& options);
+
+/// Converts one rotation given as numbers; returns its line of output (no newline).
+/// Throws InputError (value count) or quatframe::Error (not a rotation).
+std::string convert_one(const ConvertOptions& options, const std::vector<Real>& values);
+
+/// Streams `in` line by line to `out`: one output line per input line, blank and comment lines
+/// passed through. On the first bad line it flushes what was written and throws InputError
+/// "line N: …". Memory is constant in the number of lines.
+void convert_stream(const ConvertOptions& options, std::istream& in, std::FILE* out);
+
+}  // namespace quatframe::tool

@@ -1,0 +1,98 @@
+// quatframe: the command-line tool. Parse, call the library, print; errors are one line on stderr.
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <quatframe/error.hpp>
+#include <quatframe_tool/version.hpp>
+
+#include "convert.hpp"
+#include "example.hpp"
+
+namespace {
+
+int fail(const std::string& message) {
+  std::fflush(stdout);
+  std::fprintf(stderr, "quatframe: %s\n", message.c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace quatframe::tool;
+  CLI::App app{"quatframe: quaternions, rotation matrices, Euler angles and frame rotations in the seed's notation.\n"
+               "A rotation ^A_B q is frame B relative to frame A; it carries coordinates from A to B.",
+               "quatframe"};
+  app.set_version_flag("--version", std::string("quatframe ") + version);
+  app.require_subcommand(1);
+
+  CLI::App* example = app.add_subcommand("example", "Walk through the seed's worked example, ① to ⑥");
+  bool example_json = false;
+  example->add_flag("--json", example_json, "Print the values as one JSON object");
+
+  CLI::App* convert = app.add_subcommand(
+      "convert",
+      "Convert a rotation ^A_B (B relative to A) between representations.\n"
+      "Formats: quat (w x y z), matrix (9 numbers, row-major ^A_B M), axis-angle (ax ay az angle: B = A turned\n"
+      "by angle about the axis given in A), rotvec (3 numbers), euler (3 angles in the order applied).\n"
+      "With no VALUES, reads one rotation per line from standard input and writes one result per line.");
+  std::string from_name, to_name, seq_name;
+  bool intrinsic = false, extrinsic = false, degrees = false, json = false;
+  double tolerance = static_cast<double>(quatframe::default_tolerance<Real>());
+  std::vector<std::string> values;
+  convert->add_option("--from", from_name, "Input format: quat, matrix, axis-angle, rotvec, euler")->required();
+  convert->add_option("--to", to_name, "Output format: quat, matrix, axis-angle, rotvec, euler")->required();
+  convert->add_option("--seq", seq_name, "Euler sequence, axes in the order applied: xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz");
+  auto* intrinsic_flag = convert->add_flag("--intrinsic", intrinsic, "Euler turns about the moving frame's axes (the seed's)");
+  auto* extrinsic_flag = convert->add_flag("--extrinsic", extrinsic, "Euler turns about the fixed start frame's axes");
+  intrinsic_flag->excludes(extrinsic_flag);
+  convert->add_flag("--degrees", degrees, "Angles (Euler, axis-angle, rotvec) in degrees, in and out");
+  convert->add_flag("--json", json, "One JSON object per rotation");
+  convert->add_option("--tolerance", tolerance,
+                      "How far from unit norm / orthonormal an input may be (default 1e-6); inputs inside it are normalised");
+  convert->add_option("values", values, "The numbers of one rotation (put -- before them if the first is negative)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(e.what());
+  }
+
+  try {
+    if (example->parsed()) {
+      const std::string out = run_example(example_json);
+      std::fwrite(out.data(), 1, out.size(), stdout);
+      return 0;
+    }
+    ConvertOptions options;
+    options.from = parse_format(from_name, "--from");
+    options.to = parse_format(to_name, "--to");
+    if (!seq_name.empty()) options.sequence = quatframe::EulerSequence::parse(seq_name);
+    if (intrinsic) options.frame = quatframe::EulerFrame::intrinsic;
+    if (extrinsic) options.frame = quatframe::EulerFrame::extrinsic;
+    options.degrees = degrees;
+    options.json = json;
+    options.tolerance = tolerance;
+    check_options(options);
+    if (values.empty()) {
+      std::ios::sync_with_stdio(false);
+      convert_stream(options, std::cin, stdout);
+    } else {
+      const std::string line = convert_one(options, parse_numbers(values)) + "\n";
+      std::fwrite(line.data(), 1, line.size(), stdout);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+}

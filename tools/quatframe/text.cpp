@@ -1,0 +1,108 @@
+#include "text.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace quatframe::tool {
+namespace {
+
+Real parse_one(std::string_view word, std::size_t position) {
+  const std::string label = "value " + std::to_string(position) + " '" + std::string(word) + "'";
+  std::string_view digits = word;
+  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
+  Real v = 0;
+  const char* end = digits.data() + digits.size();
+  const auto [ptr, ec] = std::from_chars(digits.data(), end, v);
+  if (ec == std::errc::result_out_of_range) {
+    throw InputError(label + " is out of range");
+  }
+  if (ec != std::errc() || ptr != end || digits.empty()) {
+    throw InputError(label + " is not a number");
+  }
+  if (!std::isfinite(v)) {
+    throw InputError(label + " is not finite");
+  }
+  return v;
+}
+
+bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r' || c == '\n'; }
+
+void append_numbers(std::string_view line, std::vector<Real>& out) {
+  const std::size_t hash = line.find('#');
+  if (hash != std::string_view::npos) line = line.substr(0, hash);
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && is_separator(line[i])) ++i;
+    std::size_t j = i;
+    while (j < line.size() && !is_separator(line[j])) ++j;
+    if (j > i) out.push_back(parse_one(line.substr(i, j - i), out.size() + 1));
+    i = j;
+  }
+}
+
+}  // namespace
+
+std::vector<Real> parse_numbers(std::string_view line) {
+  std::vector<Real> out;
+  append_numbers(line, out);
+  return out;
+}
+
+std::vector<Real> parse_numbers(const std::vector<std::string>& words) {
+  std::vector<Real> out;
+  out.reserve(words.size());
+  for (const std::string& w : words) {
+    if (w.find('#') != std::string::npos) throw InputError("value '" + w + "' contains '#'");
+    // A word may itself hold several numbers ("1,0,0"); each counts on its own.
+    append_numbers(w, out);
+  }
+  return out;
+}
+
+bool is_blank_or_comment(std::string_view line) {
+  for (char c : line) {
+    if (c == '#') return true;
+    if (!is_separator(c)) return false;
+  }
+  return true;
+}
+
+std::string number(Real v) {
+  double d = static_cast<double>(v);
+  if (d == 0) d = 0;  // no "-0"
+  return fmt::format("{}", d);
+}
+
+namespace {
+struct Form {
+  double value;
+  const char* text;
+};
+const Form* find_form(double v) {
+  static const Form forms[] = {{0.0, "0"},
+                               {1.0, "1"},
+                               {0.5, "1/2"},
+                               {std::sqrt(2.0) / 2, "√2/2"},
+                               {std::sqrt(3.0) / 2, "√3/2"}};
+  for (const Form& f : forms) {
+    if (std::abs(std::abs(v) - f.value) <= 1e-13) return &f;
+  }
+  return nullptr;
+}
+}  // namespace
+
+double exact_value(double v) {
+  const Form* f = find_form(v);
+  if (f == nullptr) return v == 0 ? 0.0 : v;
+  return v < 0 ? -f->value : f->value;
+}
+
+std::string exact_form(double v) {
+  const Form* f = find_form(v);
+  if (f == nullptr) return number(v);
+  return (v < 0 && f->value != 0.0 ? "-" : "") + std::string(f->text);
+}
+
+}  // namespace quatframe::tool

@@ -1,0 +1,42 @@
+// quatframe tool: reading numbers from text and writing them back.
+#pragma once
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace quatframe::tool {
+
+/// The tool computes in long double and rounds once to double when it prints.
+using Real = long double;
+
+/// A problem with the tool's input (as opposed to quatframe::Error from the library).
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Splits `line` at white space and commas, stopping at '#' (the rest is a comment), and parses
+/// each piece as a finite number. Throws InputError("value 2 'abc' is not a number") and the like.
+std::vector<Real> parse_numbers(std::string_view line);
+
+/// Parses each string as one finite number (command-line values); throws InputError naming it.
+std::vector<Real> parse_numbers(const std::vector<std::string>& words);
+
+/// True for a line with nothing but white space or a comment.
+bool is_blank_or_comment(std::string_view line);
+
+/// Shortest text that reads back as the same double (v rounded to double; −0 printed as 0).
+std::string number(Real v);
+
+/// The value of exact_form(v) as a number: v snapped to 0, ±1, ±1/2, ±√2/2 or ±√3/2 (rounded)
+/// when within 1e-13 of one, otherwise v; −0 becomes 0.
+double exact_value(double v);
+
+/// The seed's exact forms: "0", "1", "-1/2", "√2/2", "-√3/2"…, when v is one of them to 1e-13;
+/// otherwise number(v).
+std::string exact_form(double v);
+
+}  // namespace quatframe::tool
