@@ -17,8 +17,7 @@ using M = quatframe::Matrix3<double>;
 const double pi = std::acos(-1.0);
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-const char* const kSequences[] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
-                                  "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
+const char* const kSequences[] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
 
 /// The usual right-handed elementary (active) rotation about basis axis 0, 1 or 2.
 M elementary(int axis, double t) {
@@ -51,9 +50,7 @@ std::vector<Case> all_cases() {
   return out;
 }
 
-std::string label(const Case& c) {
-  return c.name + (c.frame == EulerFrame::intrinsic ? " intrinsic" : " extrinsic");
-}
+std::string label(const Case& c) { return c.name + (c.frame == EulerFrame::intrinsic ? " intrinsic" : " extrinsic"); }
 
 TEST(Euler, SequenceParsing) {
   EXPECT_EQ(EulerSequence::parse("zyx"), EulerSequence::zyx());
@@ -78,7 +75,8 @@ TEST(Euler, FromAnglesMatchesElementaryProducts) {
     const auto seq = EulerSequence::parse(c.name);
     for (int i = 0; i < 200; ++i) {
       const V a(u(rng), u(rng), u(rng));
-      EXPECT_TRUE(qf_test::near_mat(quatframe::matrix_from_euler(a, seq, c.frame), reference_A_B(a, seq, c.frame), 8 * eps))
+      EXPECT_TRUE(
+          qf_test::near_mat(quatframe::matrix_from_euler(a, seq, c.frame), reference_A_B(a, seq, c.frame), 8 * eps))
           << label(c);
     }
   }
@@ -107,12 +105,14 @@ TEST(Euler, GimbalLockEverySequenceBothSingularities) {
   std::uniform_real_distribution<double> u(-pi, pi);
   for (const Case& c : all_cases()) {
     const auto seq = EulerSequence::parse(c.name);
-    const std::vector<double> locks = seq.is_proper() ? std::vector<double>{0.0, pi} : std::vector<double>{-pi / 2, pi / 2};
+    const std::vector<double> locks =
+        seq.is_proper() ? std::vector<double>{0.0, pi} : std::vector<double>{-pi / 2, pi / 2};
     for (double middle : locks) {
       for (int i = 0; i < 50; ++i) {
         const V a(u(rng), middle, u(rng));
         const M ref = reference_A_B(a, seq, c.frame);
-        const auto e = quatframe::euler_from_quaternion(quatframe::quaternion_from_euler(a, seq, c.frame), seq, c.frame);
+        const auto e =
+            quatframe::euler_from_quaternion(quatframe::quaternion_from_euler(a, seq, c.frame), seq, c.frame);
         EXPECT_TRUE(e.gimbal_lock) << label(c) << " middle " << middle;
         EXPECT_EQ(e.angles(2), 0.0) << label(c);
         EXPECT_EQ(e.angles(1), middle) << label(c);
@@ -134,9 +134,11 @@ TEST(Euler, NearGimbalLockStillRebuildsToFullPrecision) {
       for (double middle : {lock + delta, seq.is_proper() ? pi - delta : -lock + delta}) {
         const V a(u(rng), middle, u(rng));
         const M ref = reference_A_B(a, seq, c.frame);
-        const auto e = quatframe::euler_from_quaternion(quatframe::quaternion_from_euler(a, seq, c.frame), seq, c.frame);
+        const auto e =
+            quatframe::euler_from_quaternion(quatframe::quaternion_from_euler(a, seq, c.frame), seq, c.frame);
         EXPECT_FALSE(e.gimbal_lock) << label(c) << " delta " << delta;
-        EXPECT_TRUE(qf_test::near_mat(reference_A_B(e.angles, seq, c.frame), ref, 16 * eps)) << label(c) << " " << delta;
+        EXPECT_TRUE(qf_test::near_mat(reference_A_B(e.angles, seq, c.frame), ref, 16 * eps))
+            << label(c) << " " << delta;
       }
     }
   }
@@ -146,8 +148,8 @@ TEST(Euler, SeedSequenceAndExtrinsicEquivalence) {
   // Intrinsic zyx (r, β, α) is extrinsic xyz (α, β, r).
   const V a(0.4, -1.1, 2.5);
   const Q intrinsic = quatframe::quaternion_from_euler(a, EulerSequence::zyx(), EulerFrame::intrinsic);
-  const Q extrinsic = quatframe::quaternion_from_euler(V(a(2), a(1), a(0)), EulerSequence::parse("xyz"),
-                                                       EulerFrame::extrinsic);
+  const Q extrinsic =
+      quatframe::quaternion_from_euler(V(a(2), a(1), a(0)), EulerSequence::parse("xyz"), EulerFrame::extrinsic);
   EXPECT_TRUE(qf_test::near_quat(intrinsic, extrinsic, 4 * eps));
 }
 

@@ -37,10 +37,10 @@ TYPED_TEST(FrameRotationTest, TypesChainAndInvert) {
   const V v_in_World(T(0.2), T(-1.5), T(3));
   EXPECT_TRUE(qf_test::near_mat(Camera_from_World * v_in_World, Camera_from_Body * (Body_from_World * v_in_World),
                                 tol<T>() * 4));
-  EXPECT_TRUE(qf_test::near_mat(Camera_from_World.inverse() * (Camera_from_World * v_in_World), v_in_World,
-                                tol<T>() * 4));
-  EXPECT_TRUE(qf_test::near_mat(Camera_from_World.matrix(), Camera_from_Body.matrix() * Body_from_World.matrix(),
-                                tol<T>()));
+  EXPECT_TRUE(
+      qf_test::near_mat(Camera_from_World.inverse() * (Camera_from_World * v_in_World), v_in_World, tol<T>() * 4));
+  EXPECT_TRUE(
+      qf_test::near_mat(Camera_from_World.matrix(), Camera_from_Body.matrix() * Body_from_World.matrix(), tol<T>()));
 }
 
 TYPED_TEST(FrameRotationTest, NamedConstructorsAgree) {
@@ -56,7 +56,8 @@ TYPED_TEST(FrameRotationTest, NamedConstructorsAgree) {
   m << 0, 1, 0, -1, 0, 0, 0, 0, 1;
   const auto r_m = FrameRotation<Body, World, T>::from_matrix(m);
   const auto r_rv = FrameRotation<Body, World, T>::from_rotation_vector(V(0, 0, right));
-  const auto r_e = FrameRotation<Body, World, T>::from_euler(V(right, 0, 0), EulerSequence::zyx(), EulerFrame::intrinsic);
+  const auto r_e =
+      FrameRotation<Body, World, T>::from_euler(V(right, 0, 0), EulerSequence::zyx(), EulerFrame::intrinsic);
   for (const auto& r : {r_q, r_m, r_rv, r_e}) {
     EXPECT_TRUE(quatframe::is_approx(r, r_aa, T(tol<T>())));
   }

@@ -28,37 +28,38 @@ T eps() {
 /// A random unit quaternion (as double, cast later): uniform from 4 normal-ish integers, or an edge case.
 rc::Gen<quatframe::Quaternion<double>> gen_rotation() {
   using Q = quatframe::Quaternion<double>;
-  const auto uniform = rc::gen::map(rc::gen::tuple(rc::gen::inRange(-1000000, 1000001), rc::gen::inRange(-1000000, 1000001),
-                                                   rc::gen::inRange(-1000000, 1000001), rc::gen::inRange(-1000000, 1000001)),
-                                    [](const std::tuple<int, int, int, int>& t) {
-                                      Q q(std::get<0>(t), std::get<1>(t), std::get<2>(t), std::get<3>(t));
-                                      if (q.squared_norm() < 1.0) q = Q(1, 0, 0, 0);
-                                      return q.normalized();
-                                    });
-  const auto edge = rc::gen::map(rc::gen::tuple(rc::gen::inRange(0, 8), rc::gen::inRange(0, 3), rc::gen::arbitrary<bool>()),
-                                 [](const std::tuple<int, int, bool>& t) {
-                                   const int kind = std::get<0>(t);
-                                   const int axis = std::get<1>(t);
-                                   Q q;
-                                   if (kind < 3) {
-                                     q = Q(1, 0, 0, 0);  // identity
-                                   } else if (kind < 6) {
-                                     quatframe::Vector3<double> v = quatframe::Vector3<double>::Zero();
-                                     v(axis) = 1;
-                                     q = Q(0, v);  // π about a basis axis
-                                   } else {
-                                     q = Q(0, 0.6, 0, 0.8);  // π about a general axis
-                                   }
-                                   if (kind % 2 == 1) q = Q(q.w() + 1e-8, q.x() - 1e-8, q.y() + 1e-8, q.z()).normalized();
-                                   return std::get<2>(t) ? -q : q;
-                                 });
+  const auto uniform =
+      rc::gen::map(rc::gen::tuple(rc::gen::inRange(-1000000, 1000001), rc::gen::inRange(-1000000, 1000001),
+                                  rc::gen::inRange(-1000000, 1000001), rc::gen::inRange(-1000000, 1000001)),
+                   [](const std::tuple<int, int, int, int>& t) {
+                     Q q(std::get<0>(t), std::get<1>(t), std::get<2>(t), std::get<3>(t));
+                     if (q.squared_norm() < 1.0) q = Q(1, 0, 0, 0);
+                     return q.normalized();
+                   });
+  const auto edge =
+      rc::gen::map(rc::gen::tuple(rc::gen::inRange(0, 8), rc::gen::inRange(0, 3), rc::gen::arbitrary<bool>()),
+                   [](const std::tuple<int, int, bool>& t) {
+                     const int kind = std::get<0>(t);
+                     const int axis = std::get<1>(t);
+                     Q q;
+                     if (kind < 3) {
+                       q = Q(1, 0, 0, 0);  // identity
+                     } else if (kind < 6) {
+                       quatframe::Vector3<double> v = quatframe::Vector3<double>::Zero();
+                       v(axis) = 1;
+                       q = Q(0, v);  // π about a basis axis
+                     } else {
+                       q = Q(0, 0.6, 0, 0.8);  // π about a general axis
+                     }
+                     if (kind % 2 == 1) q = Q(q.w() + 1e-8, q.x() - 1e-8, q.y() + 1e-8, q.z()).normalized();
+                     return std::get<2>(t) ? -q : q;
+                   });
   return rc::gen::weightedOneOf<Q>({{4, uniform}, {1, edge}});
 }
 
 template <typename T>
 FrameRotation<B, A, T> random_rotation() {
-  return FrameRotation<B, A, T>::from_unit_quaternion_unchecked(
-      (*gen_rotation()).template cast<T>().normalized());
+  return FrameRotation<B, A, T>::from_unit_quaternion_unchecked((*gen_rotation()).template cast<T>().normalized());
 }
 
 template <typename T>
@@ -92,7 +93,8 @@ void check_axis_angle_and_rotvec_round_trip() {
 template <typename T>
 void check_euler_round_trip() {
   const auto r = random_rotation<T>();
-  static const char* const names[] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
+  static const char* const names[] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
+                                      "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
   const auto seq = EulerSequence::parse(names[*rc::gen::inRange(0, 12)]);
   const auto frame = *rc::gen::arbitrary<bool>() ? EulerFrame::intrinsic : EulerFrame::extrinsic;
   const auto e = r.to_euler(seq, frame);
@@ -162,8 +164,12 @@ void check_relative_rotation() {
 
 RC_GTEST_PROP(PropertiesDouble, MatrixRoundTrip, ()) { check_matrix_round_trip<double>(); }
 RC_GTEST_PROP(PropertiesFloat, MatrixRoundTrip, ()) { check_matrix_round_trip<float>(); }
-RC_GTEST_PROP(PropertiesDouble, AxisAngleAndRotationVectorRoundTrip, ()) { check_axis_angle_and_rotvec_round_trip<double>(); }
-RC_GTEST_PROP(PropertiesFloat, AxisAngleAndRotationVectorRoundTrip, ()) { check_axis_angle_and_rotvec_round_trip<float>(); }
+RC_GTEST_PROP(PropertiesDouble, AxisAngleAndRotationVectorRoundTrip, ()) {
+  check_axis_angle_and_rotvec_round_trip<double>();
+}
+RC_GTEST_PROP(PropertiesFloat, AxisAngleAndRotationVectorRoundTrip, ()) {
+  check_axis_angle_and_rotvec_round_trip<float>();
+}
 RC_GTEST_PROP(PropertiesDouble, EulerRoundTrip, ()) { check_euler_round_trip<double>(); }
 RC_GTEST_PROP(PropertiesFloat, EulerRoundTrip, ()) { check_euler_round_trip<float>(); }
 RC_GTEST_PROP(PropertiesDouble, Composition, ()) { check_composition<double>(); }

@@ -50,9 +50,8 @@ TYPED_TEST(QuaternionTest, ConjugateNormInverse) {
   EXPECT_NEAR(q.norm(), std::sqrt(30.0), tol<TypeParam>() * 6);
   EXPECT_TRUE(qf_test::near_quat(q * q.inverse(), Q(1, 0, 0, 0), tol<TypeParam>()));
   EXPECT_TRUE(qf_test::near_quat(q.inverse() * q, Q(1, 0, 0, 0), tol<TypeParam>()));
-  EXPECT_TRUE(qf_test::near_quat(q.inverse(), Q(TypeParam(1) / 30, TypeParam(2) / 30, TypeParam(-3) / 30,
-                                                TypeParam(4) / 30),
-                                 tol<TypeParam>()));
+  EXPECT_TRUE(qf_test::near_quat(
+      q.inverse(), Q(TypeParam(1) / 30, TypeParam(2) / 30, TypeParam(-3) / 30, TypeParam(4) / 30), tol<TypeParam>()));
   // (ab)* = b* a*
   const Q p(0.5, 0.25, -1, 2);
   EXPECT_TRUE(qf_test::near_quat((q * p).conjugate(), p.conjugate() * q.conjugate(), tol<TypeParam>() * 10));
@@ -95,8 +94,8 @@ TYPED_TEST(QuaternionTest, ExpAndLog) {
   const Q e = quatframe::exp(Q(0, TypeParam(t) * n));
   EXPECT_TRUE(qf_test::near_quat(e, Q(TypeParam(std::cos(t)), TypeParam(std::sin(t)) * n), tol<TypeParam>()));
   // exp(ln 2, 0) = 2
-  EXPECT_TRUE(qf_test::near_quat(quatframe::exp(Q(TypeParam(std::log(2.0)), 0, 0, 0)), Q(2, 0, 0, 0),
-                                 tol<TypeParam>() * 2));
+  EXPECT_TRUE(
+      qf_test::near_quat(quatframe::exp(Q(TypeParam(std::log(2.0)), 0, 0, 0)), Q(2, 0, 0, 0), tol<TypeParam>() * 2));
   const Q l = quatframe::log(e);
   EXPECT_TRUE(qf_test::near_quat(l, Q(0, TypeParam(t) * n), tol<TypeParam>() * 2));
   // Tiny vector parts keep full relative precision.

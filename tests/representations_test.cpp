@@ -110,8 +110,8 @@ TEST(Matrix, ToleranceIsDocumentedAndAdjustable) {
 TEST(AxisAngle, FrameQuaternionHasTheSeedsMinusSign) {
   const V n = V(1, 2, 2) / 3;
   const double t = 1.2;
-  EXPECT_TRUE(qf_test::near_quat(quatframe::quaternion_from_axis_angle(n, t),
-                                 Q(std::cos(t / 2), -std::sin(t / 2) * n), 2 * eps));
+  EXPECT_TRUE(qf_test::near_quat(quatframe::quaternion_from_axis_angle(n, t), Q(std::cos(t / 2), -std::sin(t / 2) * n),
+                                 2 * eps));
   // and it is the conjugate of Eigen's active AngleAxis quaternion
   const Eigen::Quaterniond active(Eigen::AngleAxisd(t, n));
   EXPECT_TRUE(qf_test::near_quat(quatframe::quaternion_from_axis_angle(n, t),
@@ -141,8 +141,7 @@ TEST(AxisAngle, RejectsBadAxes) {
   EXPECT_EQ(code_of([] { (void)quatframe::quaternion_from_axis_angle(V(1, 1, 0), 1.0); }), ErrorCode::not_unit);
   EXPECT_EQ(code_of([] { (void)quatframe::quaternion_from_axis_angle(V(1, 0, std::nan("")), 1.0); }),
             ErrorCode::non_finite);
-  EXPECT_EQ(code_of([] { (void)quatframe::quaternion_from_axis_angle(V(1, 0, 0), HUGE_VAL); }),
-            ErrorCode::non_finite);
+  EXPECT_EQ(code_of([] { (void)quatframe::quaternion_from_axis_angle(V(1, 0, 0), HUGE_VAL); }), ErrorCode::non_finite);
 }
 
 TEST(RotationVector, TinyAnglesAreExact) {

@@ -121,12 +121,14 @@ M Rz(double t) { return rows(std::cos(t), -std::sin(t), 0, std::sin(t), std::cos
 TEST(Seed5Euler, IntrinsicZyxMatches) {
   // ^B_A M = Rz(r) Ry(β) Rx(α) for zyx (r, β, α), so ^A_B M is its transpose.
   const double r = 0.3, beta = -0.7, alpha = 1.1;
-  const auto B_from_A_euler = FrameRotation<B, A>::from_euler(V(r, beta, alpha), EulerSequence::zyx(), EulerFrame::intrinsic);
+  const auto B_from_A_euler =
+      FrameRotation<B, A>::from_euler(V(r, beta, alpha), EulerSequence::zyx(), EulerFrame::intrinsic);
   EXPECT_TRUE(near_mat(B_from_A_euler.matrix(), (Rz(r) * Ry(beta) * Rx(alpha)).transpose(), 4e-16));
 }
 
 TEST(Seed5Euler, CFromBByZyxMinus90_90_0) {
-  const auto C_from_B = FrameRotation<C, B>::from_euler(V(-pi / 2, pi / 2, 0), EulerSequence::zyx(), EulerFrame::intrinsic);
+  const auto C_from_B =
+      FrameRotation<C, B>::from_euler(V(-pi / 2, pi / 2, 0), EulerSequence::zyx(), EulerFrame::intrinsic);
   EXPECT_TRUE(near_quat(C_from_B.quaternion(), Q(0.5, -0.5, -0.5, 0.5), kTol));
   // ^B_C M = Ry(90°)ᵀ · Rz(−90°)ᵀ = [[0,0,−1],[1,0,0],[0,−1,0]], the same as ④.
   EXPECT_TRUE(near_mat(C_from_B.matrix(), rows(0, 0, -1, 1, 0, 0, 0, -1, 0), kTol));
@@ -165,7 +167,7 @@ TEST(Seed6Relative, Method2AxisAndAngle) {
   const auto rel = quatframe::relative_rotation(C_from_A, C_from_B);
   EXPECT_NEAR(rel.angle, pi / 2, kTol);
   EXPECT_TRUE(near_mat(rel.axis_in_global, V(-1, 0, 0), kTol));  // C's −x
-  EXPECT_TRUE(near_mat(rel.axis_in_first, V(0, 0, 1), kTol));     // A's own z
+  EXPECT_TRUE(near_mat(rel.axis_in_first, V(0, 0, 1), kTol));    // A's own z
   EXPECT_NEAR(2 * std::asin(h), rel.angle, kTol);
 }
 

@@ -8,7 +8,8 @@
 namespace qf_test {
 
 template <typename T>
-::testing::AssertionResult near_quat(const quatframe::Quaternion<T>& got, const quatframe::Quaternion<T>& want, double tol) {
+::testing::AssertionResult near_quat(const quatframe::Quaternion<T>& got, const quatframe::Quaternion<T>& want,
+                                     double tol) {
   const auto d = (got.wxyz() - want.wxyz()).cwiseAbs().maxCoeff();
   if (static_cast<double>(d) <= tol) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "got (" << got.w() << ", " << got.x() << ", " << got.y() << ", " << got.z()

@@ -27,8 +27,7 @@ void check_unit_axis(const Vector3<T>& axis, const T& tol = default_tolerance<T>
     throw Error(ErrorCode::zero_norm, "axis is (0, 0, 0): a rotation needs a direction");
   }
   if (abs(n - T(1)) > tol) {
-    throw Error(ErrorCode::not_unit, "axis norm is " + detail::str(n) + ", not 1 (tolerance " +
-                                         detail::str(tol) + ")");
+    throw Error(ErrorCode::not_unit, "axis norm is " + detail::str(n) + ", not 1 (tolerance " + detail::str(tol) + ")");
   }
 }
 

@@ -8,12 +8,12 @@ namespace quatframe {
 
 /// What kind of bad input was met. Every throwing function documents which it may raise.
 enum class ErrorCode {
-  non_finite,          ///< a NaN or an infinity in the input
-  zero_norm,           ///< a zero quaternion or zero axis: no direction, no rotation
-  not_unit,            ///< a quaternion or axis whose norm is not 1 within the tolerance
-  not_orthonormal,     ///< a matrix M with max|MᵀM − I| above the tolerance
-  reflection,          ///< an orthonormal matrix with determinant −1: a mirror, not a rotation
-  unknown_sequence,    ///< an Euler sequence name that is not one of the 12
+  non_finite,        ///< a NaN or an infinity in the input
+  zero_norm,         ///< a zero quaternion or zero axis: no direction, no rotation
+  not_unit,          ///< a quaternion or axis whose norm is not 1 within the tolerance
+  not_orthonormal,   ///< a matrix M with max|MᵀM − I| above the tolerance
+  reflection,        ///< an orthonormal matrix with determinant −1: a mirror, not a rotation
+  unknown_sequence,  ///< an Euler sequence name that is not one of the 12
 };
 
 /// Thrown for bad input. `what()` is one sentence that says what was wrong and its value.

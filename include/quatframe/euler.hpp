@@ -25,8 +25,9 @@ class EulerSequence {
   /// Axis indices 0 = x, 1 = y, 2 = z; throws Error(unknown_sequence) for any other triple.
   constexpr EulerSequence(int first, int second, int third) : axes_{first, second, third} {
     if (!valid(first, second, third)) {
-      throw Error(ErrorCode::unknown_sequence, "Euler sequence must have three axes x, y, z with no two "
-                                               "consecutive axes equal");
+      throw Error(ErrorCode::unknown_sequence,
+                  "Euler sequence must have three axes x, y, z with no two "
+                  "consecutive axes equal");
     }
   }
   /// From a name such as "zyx" or "ZXZ" (case ignored); throws Error(unknown_sequence) naming it.
@@ -35,13 +36,15 @@ class EulerSequence {
     if (name.size() == 3) {
       for (int i = 0; i < 3; ++i) {
         const char c = name[static_cast<std::size_t>(i)];
-        a[static_cast<std::size_t>(i)] = (c == 'x' || c == 'X') ? 0 : (c == 'y' || c == 'Y') ? 1 : (c == 'z' || c == 'Z') ? 2 : -1;
+        a[static_cast<std::size_t>(i)] = (c == 'x' || c == 'X')   ? 0
+                                         : (c == 'y' || c == 'Y') ? 1
+                                         : (c == 'z' || c == 'Z') ? 2
+                                                                  : -1;
       }
     }
     if (!valid(a[0], a[1], a[2])) {
-      throw Error(ErrorCode::unknown_sequence,
-                  "unknown Euler sequence '" + std::string(name) +
-                      "': use one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz");
+      throw Error(ErrorCode::unknown_sequence, "unknown Euler sequence '" + std::string(name) +
+                                                   "': use one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz");
     }
     return EulerSequence(a[0], a[1], a[2]);
   }

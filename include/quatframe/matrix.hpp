@@ -25,9 +25,11 @@ Matrix3<T> matrix_from_quaternion(const Quaternion<T>& q) {
   const T xy = x * y2, xz = x * z2, yz = y * z2;
   const T wx = w * x2, wy = w * y2, wz = w * z2;
   Matrix3<T> m;
-  m << T(1) - (yy + zz), xy - wz, xz + wy,
-       xy + wz, T(1) - (xx + zz), yz - wx,
-       xz - wy, yz + wx, T(1) - (xx + yy);
+  // clang-format off
+  m << T(1) - (yy + zz), xy - wz,           xz + wy,
+       xy + wz,           T(1) - (xx + zz), yz - wx,
+       xz - wy,           yz + wx,           T(1) - (xx + yy);
+  // clang-format on
   return m;
 }
 
@@ -40,20 +42,19 @@ void check_rotation_matrix(const Matrix3<T>& m, const T& tol = default_tolerance
   for (int row = 0; row < 3; ++row) {
     for (int col = 0; col < 3; ++col) {
       if (!detail::is_finite(m(row, col))) {
-        throw Error(ErrorCode::non_finite, "matrix entry (" + std::to_string(row + 1) + "," +
-                                               std::to_string(col + 1) + ") is NaN or infinite");
+        throw Error(ErrorCode::non_finite, "matrix entry (" + std::to_string(row + 1) + "," + std::to_string(col + 1) +
+                                               ") is NaN or infinite");
       }
     }
   }
   const T deviation = (m.transpose() * m - Matrix3<T>::Identity()).cwiseAbs().maxCoeff();
   if (!(deviation <= tol)) {
-    throw Error(ErrorCode::not_orthonormal, "matrix is not orthonormal: max|MᵀM − I| = " +
-                                                detail::str(deviation) + " (tolerance " + detail::str(tol) + ")");
+    throw Error(ErrorCode::not_orthonormal, "matrix is not orthonormal: max|MᵀM − I| = " + detail::str(deviation) +
+                                                " (tolerance " + detail::str(tol) + ")");
   }
   const T det = m.determinant();
   if (!(det > T(0))) {
-    throw Error(ErrorCode::reflection, "matrix has determinant " + detail::str(det) +
-                                           ": a reflection, not a rotation");
+    throw Error(ErrorCode::reflection, "matrix has determinant " + detail::str(det) + ": a reflection, not a rotation");
   }
 }
 

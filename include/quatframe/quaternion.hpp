@@ -35,9 +35,7 @@ class Quaternion {
   /// The pure quaternion (0, v) that stands for a 3-vector in q ⊗ (0, v) ⊗ q*.
   static Quaternion pure(const Vector3<T>& v) { return Quaternion(T(0), v); }
   /// From the four coefficients in the order (w, x, y, z).
-  static Quaternion from_wxyz(const Vector4<T>& wxyz) {
-    return Quaternion(wxyz(0), wxyz(1), wxyz(2), wxyz(3));
-  }
+  static Quaternion from_wxyz(const Vector4<T>& wxyz) { return Quaternion(wxyz(0), wxyz(1), wxyz(2), wxyz(3)); }
 
   const T& w() const { return w_; }
   const T& x() const { return x_; }

@@ -21,8 +21,8 @@ void check_unit_quaternion(const Quaternion<T>& q, const T& tol = default_tolera
     throw Error(ErrorCode::zero_norm, "quaternion is zero: (0, 0, 0, 0) is no rotation");
   }
   if (abs(n - T(1)) > tol) {
-    throw Error(ErrorCode::not_unit, "quaternion norm is " + detail::str(n) + ", not 1 (tolerance " +
-                                         detail::str(tol) + ")");
+    throw Error(ErrorCode::not_unit,
+                "quaternion norm is " + detail::str(n) + ", not 1 (tolerance " + detail::str(tol) + ")");
   }
 }
 
@@ -30,9 +30,9 @@ void check_unit_quaternion(const Quaternion<T>& q, const T& tol = default_tolera
 /// w > 0, or w = 0 and the first non-zero of x, y, z positive.
 template <typename T>
 Quaternion<T> canonical(const Quaternion<T>& q) {
-  const bool flip = q.w() < T(0) ||
-                    (q.w() == T(0) && (q.x() < T(0) || (q.x() == T(0) && (q.y() < T(0) ||
-                                                                          (q.y() == T(0) && q.z() < T(0))))));
+  const bool flip =
+      q.w() < T(0) ||
+      (q.w() == T(0) && (q.x() < T(0) || (q.x() == T(0) && (q.y() < T(0) || (q.y() == T(0) && q.z() < T(0))))));
   return flip ? -q : q;
 }
 

@@ -21,22 +21,32 @@ Real from_radians(const ConvertOptions& o, Real a) { return o.degrees ? a * (180
 
 std::size_t value_count(Format f) {
   switch (f) {
-    case Format::quat: return 4;
-    case Format::matrix: return 9;
-    case Format::axis_angle: return 4;
-    case Format::rotvec: return 3;
-    case Format::euler: return 3;
+    case Format::quat:
+      return 4;
+    case Format::matrix:
+      return 9;
+    case Format::axis_angle:
+      return 4;
+    case Format::rotvec:
+      return 3;
+    case Format::euler:
+      return 3;
   }
   return 0;
 }
 
 const char* value_names(Format f) {
   switch (f) {
-    case Format::quat: return "quat (w x y z)";
-    case Format::matrix: return "matrix (9 entries, row by row)";
-    case Format::axis_angle: return "axis-angle (ax ay az angle)";
-    case Format::rotvec: return "rotvec (rx ry rz)";
-    case Format::euler: return "euler (3 angles in the order applied)";
+    case Format::quat:
+      return "quat (w x y z)";
+    case Format::matrix:
+      return "matrix (9 entries, row by row)";
+    case Format::axis_angle:
+      return "axis-angle (ax ay az angle)";
+    case Format::rotvec:
+      return "rotvec (rx ry rz)";
+    case Format::euler:
+      return "euler (3 angles in the order applied)";
   }
   return "";
 }
@@ -44,7 +54,8 @@ const char* value_names(Format f) {
 /// ^A_B q from the input values, validated by the library.
 Q read_rotation(const ConvertOptions& o, const std::vector<Real>& v) {
   if (v.size() != value_count(o.from)) {
-    throw InputError(fmt::format("expected {} values for {}, got {}", value_count(o.from), value_names(o.from), v.size()));
+    throw InputError(
+        fmt::format("expected {} values for {}, got {}", value_count(o.from), value_names(o.from), v.size()));
   }
   switch (o.from) {
     case Format::quat: {
@@ -62,7 +73,8 @@ Q read_rotation(const ConvertOptions& o, const std::vector<Real>& v) {
     case Format::rotvec:
       return quaternion_from_rotation_vector(V(to_radians(o, v[0]), to_radians(o, v[1]), to_radians(o, v[2])));
     case Format::euler:
-      return quaternion_from_euler(V(to_radians(o, v[0]), to_radians(o, v[1]), to_radians(o, v[2])), *o.sequence, *o.frame);
+      return quaternion_from_euler(V(to_radians(o, v[0]), to_radians(o, v[1]), to_radians(o, v[2])), *o.sequence,
+                                   *o.frame);
   }
   throw InputError("unknown input format");
 }
@@ -94,8 +106,9 @@ std::string write_rotation(const ConvertOptions& o, const Q& q_in) {
     case Format::matrix: {
       const M m = matrix_from_quaternion(q);
       if (o.json) {
-        return nlohmann::json{{"matrix", {doubles({m(0, 0), m(0, 1), m(0, 2)}), doubles({m(1, 0), m(1, 1), m(1, 2)}),
-                                          doubles({m(2, 0), m(2, 1), m(2, 2)})}}}
+        return nlohmann::json{{"matrix",
+                               {doubles({m(0, 0), m(0, 1), m(0, 2)}), doubles({m(1, 0), m(1, 1), m(1, 2)}),
+                                doubles({m(2, 0), m(2, 1), m(2, 2)})}}}
             .dump();
       }
       return text_line({m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)});
@@ -104,8 +117,9 @@ std::string write_rotation(const ConvertOptions& o, const Q& q_in) {
       const AxisAngle<Real> aa = axis_angle_from_quaternion(q);
       const Real angle = from_radians(o, aa.angle);
       if (o.json) {
-        return nlohmann::json{{"axis_angle", {{"axis", doubles({aa.axis.x(), aa.axis.y(), aa.axis.z()})},
-                                              {"angle", doubles({angle})[0]}}}}
+        return nlohmann::json{
+            {"axis_angle",
+             {{"axis", doubles({aa.axis.x(), aa.axis.y(), aa.axis.z()})}, {"angle", doubles({angle})[0]}}}}
             .dump();
       }
       return text_line({aa.axis.x(), aa.axis.y(), aa.axis.z(), angle});
@@ -149,12 +163,14 @@ Format parse_format(const std::string& name, const char* option) {
   if (name == "axis-angle") return Format::axis_angle;
   if (name == "rotvec") return Format::rotvec;
   if (name == "euler") return Format::euler;
-  throw InputError(fmt::format("unknown format '{}' for {}: use quat, matrix, axis-angle, rotvec or euler", name, option));
+  throw InputError(
+      fmt::format("unknown format '{}' for {}: use quat, matrix, axis-angle, rotvec or euler", name, option));
 }
 
 void check_options(const ConvertOptions& o) {
   const bool euler = o.from == Format::euler || o.to == Format::euler;
-  if (euler && !o.sequence) throw InputError("euler needs --seq, one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz");
+  if (euler && !o.sequence)
+    throw InputError("euler needs --seq, one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz");
   if (euler && !o.frame) throw InputError("euler needs exactly one of --intrinsic or --extrinsic");
   if (!euler && (o.sequence || o.frame)) throw InputError("--seq, --intrinsic and --extrinsic apply only to euler");
   if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) throw InputError("--tolerance must be a positive number");

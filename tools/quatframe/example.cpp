@@ -56,9 +56,13 @@ std::string axis_name(const V& v, const char* frame) {
 }
 
 // JSON carries the same values as the text: the exact forms as numbers.
-nlohmann::json j(const Q& q) { return {exact_value(q.w()), exact_value(q.x()), exact_value(q.y()), exact_value(q.z())}; }
+nlohmann::json j(const Q& q) {
+  return {exact_value(q.w()), exact_value(q.x()), exact_value(q.y()), exact_value(q.z())};
+}
 nlohmann::json j(const V& v) { return {exact_value(v.x()), exact_value(v.y()), exact_value(v.z())}; }
-nlohmann::json j(const M& m) { return {j(V(m.row(0).transpose())), j(V(m.row(1).transpose())), j(V(m.row(2).transpose()))}; }
+nlohmann::json j(const M& m) {
+  return {j(V(m.row(0).transpose())), j(V(m.row(1).transpose())), j(V(m.row(2).transpose()))};
+}
 
 }  // namespace
 
@@ -102,24 +106,25 @@ std::string run_example(bool json) {
 
   if (json) {
     nlohmann::json out;
-    out["frames"] = {{"A", "the reference"}, {"B", "A turned +90 degrees about A's z"}, {"C", "A turned +90 degrees about A's y"}};
+    out["frames"] = {
+        {"A", "the reference"}, {"B", "A turned +90 degrees about A's z"}, {"C", "A turned +90 degrees about A's y"}};
     out["convention"] = "q_A_B = ^A_B q carries coordinates from A to B; quaternions (w, x, y, z)";
     out["1_construct"] = {{"q_A_B", j(q_AB)}, {"q_A_C", j(q_AC)}};
-    out["2_transform"] = {{"x_A_in_B", j(x_A_in_B)}, {"x_A_in_C", j(x_A_in_C)}, {"q_B_C", j(q_BC)}, {"x_B_in_C", j(x_B_in_C)}};
+    out["2_transform"] = {
+        {"x_A_in_B", j(x_A_in_B)}, {"x_A_in_C", j(x_A_in_C)}, {"q_B_C", j(q_BC)}, {"x_B_in_C", j(x_B_in_C)}};
     out["3_matrix"] = {{"M_A_B", j(M_AB)}, {"M_A_C", j(M_AC)}};
-    out["4_matrix_transform"] = {{"x_A_in_B", j(mx_A_in_B)}, {"x_A_in_C", j(mx_A_in_C)}, {"M_B_C", j(M_BC)},
+    out["4_matrix_transform"] = {{"x_A_in_B", j(mx_A_in_B)},
+                                 {"x_A_in_C", j(mx_A_in_C)},
+                                 {"M_B_C", j(M_BC)},
                                  {"printed_M_B_C_rejected", printed_rejection}};
     out["5_euler"] = {{"seq", "zyx"},
                       {"intrinsic", true},
                       {"angles", j(euler_in)},
                       {"M_B_C", j(M_BC_euler)},
                       {"back", {{"angles", j(euler_back.angles)}, {"gimbal_lock", euler_back.gimbal_lock}}}};
-    out["6_relative"] = {{"method1_z_A_in_C", j(z_A_in_C)},
-                         {"method2_q", j(method2)},
-                         {"axis_in_C", j(rel.axis_in_global)},
-                         {"axis_in_A", j(rel.axis_in_first)},
-                         {"angle", rel.angle},
-                         {"angle_degrees", rel.angle * 180 / kPi}};
+    out["6_relative"] = {
+        {"method1_z_A_in_C", j(z_A_in_C)},   {"method2_q", j(method2)}, {"axis_in_C", j(rel.axis_in_global)},
+        {"axis_in_A", j(rel.axis_in_first)}, {"angle", rel.angle},      {"angle_degrees", rel.angle * 180 / kPi}};
     return out.dump(2) + "\n";
   }
 
@@ -158,17 +163,19 @@ std::string run_example(bool json) {
   line(fmt::format("   C = B turned by zyx ({}, {}, {}): ^B_C M = Ry(90°)ᵀ · Rz(-90°)ᵀ = {}", degrees(euler_in(0)),
                    degrees(euler_in(1)), degrees(euler_in(2)), m_text(M_BC_euler)));
   line(fmt::format("   the same as ④: {}", (M_BC_euler - M_BC).cwiseAbs().maxCoeff() <= 1e-15 ? "yes" : "NO"));
-  line(fmt::format("   back from ^B_C M: zyx ({}, {}, {}){}", degrees(euler_back.angles(0)), degrees(euler_back.angles(1)),
-                   degrees(euler_back.angles(2)),
+  line(fmt::format("   back from ^B_C M: zyx ({}, {}, {}){}", degrees(euler_back.angles(0)),
+                   degrees(euler_back.angles(1)), degrees(euler_back.angles(2)),
                    euler_back.gimbal_lock ? ", gimbal lock: β = 90° puts the z and x turns on one axis; only their "
                                             "combination is fixed, so α is set to 0 and r carries it"
                                           : ""));
   line("");
   line("⑥ Relative rotation between two attitudes: C is global; turn A into B");
-  line(fmt::format("   Method 1: B is A turned +90° about A's z, which in C is ^A_C q ⊗ (0, 0, 0, 1) ⊗ (^A_C q)* = {}"
-                   "  → {} = {}",
-                   q_text(z_A_in_C), v_text(z_A_in_C.vec()), axis_name(z_A_in_C.vec(), "C")));
-  line(fmt::format("   Method 2: ^B_C q ⊗ (^A_C q)* = {} ⊗ {} = {}", q_text(q_BC), q_text(q_AC.conjugate()), q_text(method2)));
+  line(
+      fmt::format("   Method 1: B is A turned +90° about A's z, which in C is ^A_C q ⊗ (0, 0, 0, 1) ⊗ (^A_C q)* = {}"
+                  "  → {} = {}",
+                  q_text(z_A_in_C), v_text(z_A_in_C.vec()), axis_name(z_A_in_C.vec(), "C")));
+  line(fmt::format("   Method 2: ^B_C q ⊗ (^A_C q)* = {} ⊗ {} = {}", q_text(q_BC), q_text(q_AC.conjugate()),
+                   q_text(method2)));
   line(fmt::format("   axis in C {} = {}, axis in A {} = {}, θ = 2·asin({}) = {}", v_text(rel.axis_in_global),
                    axis_name(rel.axis_in_global, "C"), v_text(rel.axis_in_first), axis_name(rel.axis_in_first, "A"),
                    exact_form(std::sin(rel.angle / 2)), degrees(rel.angle)));

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <quatframe/error.hpp>
 #include <quatframe_tool/version.hpp>
 
@@ -24,9 +24,10 @@ int fail(const std::string& message) {
 
 int main(int argc, char** argv) {
   using namespace quatframe::tool;
-  CLI::App app{"quatframe: quaternions, rotation matrices, Euler angles and frame rotations in the seed's notation.\n"
-               "A rotation ^A_B q is frame B relative to frame A; it carries coordinates from A to B.",
-               "quatframe"};
+  CLI::App app{
+      "quatframe: quaternions, rotation matrices, Euler angles and frame rotations in the seed's notation.\n"
+      "A rotation ^A_B q is frame B relative to frame A; it carries coordinates from A to B.",
+      "quatframe"};
   app.set_version_flag("--version", std::string("quatframe ") + version);
   app.require_subcommand(1);
 
@@ -46,14 +47,17 @@ int main(int argc, char** argv) {
   std::vector<std::string> values;
   convert->add_option("--from", from_name, "Input format: quat, matrix, axis-angle, rotvec, euler")->required();
   convert->add_option("--to", to_name, "Output format: quat, matrix, axis-angle, rotvec, euler")->required();
-  convert->add_option("--seq", seq_name, "Euler sequence, axes in the order applied: xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz");
-  auto* intrinsic_flag = convert->add_flag("--intrinsic", intrinsic, "Euler turns about the moving frame's axes (the seed's)");
+  convert->add_option("--seq", seq_name,
+                      "Euler sequence, axes in the order applied: xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz");
+  auto* intrinsic_flag =
+      convert->add_flag("--intrinsic", intrinsic, "Euler turns about the moving frame's axes (the seed's)");
   auto* extrinsic_flag = convert->add_flag("--extrinsic", extrinsic, "Euler turns about the fixed start frame's axes");
   intrinsic_flag->excludes(extrinsic_flag);
   convert->add_flag("--degrees", degrees, "Angles (Euler, axis-angle, rotvec) in degrees, in and out");
   convert->add_flag("--json", json, "One JSON object per rotation");
-  convert->add_option("--tolerance", tolerance,
-                      "How far from unit norm / orthonormal an input may be (default 1e-6); inputs inside it are normalised");
+  convert->add_option(
+      "--tolerance", tolerance,
+      "How far from unit norm / orthonormal an input may be (default 1e-6); inputs inside it are normalised");
   convert->add_option("values", values, "The numbers of one rotation (put -- before them if the first is negative)");
 
   try {

@@ -81,11 +81,8 @@ struct Form {
   const char* text;
 };
 const Form* find_form(double v) {
-  static const Form forms[] = {{0.0, "0"},
-                               {1.0, "1"},
-                               {0.5, "1/2"},
-                               {std::sqrt(2.0) / 2, "√2/2"},
-                               {std::sqrt(3.0) / 2, "√3/2"}};
+  static const Form forms[] = {
+      {0.0, "0"}, {1.0, "1"}, {0.5, "1/2"}, {std::sqrt(2.0) / 2, "√2/2"}, {std::sqrt(3.0) / 2, "√3/2"}};
   for (const Form& f : forms) {
     if (std::abs(std::abs(v) - f.value) <= 1e-13) return &f;
   }
