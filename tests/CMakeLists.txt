@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # One binary for the library's unit, conformance and property tests.
 add_executable(quatframe_tests
@@ -8,8 +9,12 @@ add_executable(quatframe_tests
   representations_test.cpp
   euler_test.cpp
   frame_rotation_test.cpp
-  properties_test.cpp)
-target_link_libraries(quatframe_tests PRIVATE quatframe::quatframe GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
+  properties_test.cpp
+  conventions_test.cpp
+  scipy_reference_test.cpp)
+target_link_libraries(quatframe_tests PRIVATE quatframe::quatframe GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(quatframe_tests PRIVATE QUATFRAME_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 target_compile_options(quatframe_tests PRIVATE ${QUATFRAME_WARNINGS})
 include(GoogleTest)
 gtest_discover_tests(quatframe_tests DISCOVERY_TIMEOUT 60)

@@ -162,6 +162,64 @@ void check_relative_rotation() {
   RC_ASSERT(std::abs(rel.axis_in_first.norm() - T(1)) <= 4 * eps<T>());
 }
 
+template <typename T>
+void check_rodrigues_round_trips() {
+  const auto r = random_rotation<T>();
+  const auto q = r.quaternion();
+  const quatframe::Vector3<T> p = r.to_mrp();
+  RC_ASSERT(p.norm() <= T(1) + 4 * eps<T>());
+  RC_ASSERT(same_rotation(FrameRotation<B, A, T>::from_mrp(p).quaternion(), q, 8 * eps<T>()));
+  // Every path between rotation vector and MRP agrees: tan(θ/4)·n from θ·n.
+  const quatframe::Vector3<T> rv = r.to_rotation_vector();
+  const T theta = rv.norm();
+  if (theta > T(1e-3)) {
+    const quatframe::Vector3<T> p_from_rv = (std::tan(theta / 4) / theta) * rv;
+    RC_ASSERT((p_from_rv - p).norm() <= 16 * eps<T>());
+  }
+  if (std::abs(canonical(q).w()) > T(1e-3)) {
+    const quatframe::Vector3<T> g = r.to_gibbs();
+    RC_ASSERT(same_rotation(FrameRotation<B, A, T>::from_gibbs(g).quaternion(), q, 16 * eps<T>() * (1 + g.norm())));
+    // Gibbs and MRP: g = 2p / (1 − ‖p‖²)
+    RC_ASSERT((g - (T(2) / (T(1) - p.squaredNorm())) * p).norm() <= 64 * eps<T>() * (1 + g.squaredNorm()));
+  }
+}
+
+template <typename T>
+void check_convention_round_trips() {
+  const auto q = random_rotation<T>().quaternion();
+  RC_ASSERT(quatframe::from_scalar_last(quatframe::to_scalar_last(q)) == q);
+  RC_ASSERT(quatframe::from_jpl(quatframe::to_jpl(q)) == q);
+  RC_ASSERT(quatframe::from_scipy_quat(quatframe::to_scipy_quat(q)) == q);
+  RC_ASSERT(quatframe::from_eigen(quatframe::to_eigen(q)) == q);
+  RC_ASSERT(quatframe::frame_from_active(quatframe::active_from_frame(q)) == q);
+  // Eigen's matrix of the active quaternion is the transpose of ^A_B M.
+  const quatframe::Matrix3<T> eigen_active = quatframe::to_eigen(quatframe::active_from_frame(q)).toRotationMatrix();
+  RC_ASSERT((eigen_active.transpose() - quatframe::matrix_from_quaternion(q)).cwiseAbs().maxCoeff() <= 8 * eps<T>());
+  // Eigen's AngleAxis of the same axis–angle is the active quaternion.
+  const auto aa = quatframe::axis_angle_from_quaternion(q);
+  const Eigen::Quaternion<T> from_aa(quatframe::to_eigen(aa));
+  RC_ASSERT(same_rotation(quatframe::from_eigen(from_aa), quatframe::active_from_frame(q), 8 * eps<T>()));
+}
+
+template <typename T>
+void check_distance() {
+  const auto a = random_rotation<T>();
+  const auto b = FrameRotation<B, A, T>::from_unit_quaternion_unchecked(random_rotation<T>().quaternion());
+  const T d = quatframe::angular_distance(a, b);
+  RC_ASSERT(d >= T(0));
+  RC_ASSERT(d <= T(EIGEN_PI));
+  RC_ASSERT(std::abs(d - quatframe::angular_distance(b, a)) <= 4 * eps<T>());
+  // the angle of the relative turn a⁻¹ b
+  RC_ASSERT(std::abs(d - (a.inverse() * b).to_axis_angle().angle) <= 16 * eps<T>());
+  RC_ASSERT(quatframe::is_approx(a, a, 4 * eps<T>()));
+}
+
+RC_GTEST_PROP(PropertiesDouble, RodriguesRoundTrips, ()) { check_rodrigues_round_trips<double>(); }
+RC_GTEST_PROP(PropertiesFloat, RodriguesRoundTrips, ()) { check_rodrigues_round_trips<float>(); }
+RC_GTEST_PROP(PropertiesDouble, ConventionRoundTrips, ()) { check_convention_round_trips<double>(); }
+RC_GTEST_PROP(PropertiesFloat, ConventionRoundTrips, ()) { check_convention_round_trips<float>(); }
+RC_GTEST_PROP(PropertiesDouble, Distance, ()) { check_distance<double>(); }
+RC_GTEST_PROP(PropertiesFloat, Distance, ()) { check_distance<float>(); }
 RC_GTEST_PROP(PropertiesDouble, MatrixRoundTrip, ()) { check_matrix_round_trip<double>(); }
 RC_GTEST_PROP(PropertiesFloat, MatrixRoundTrip, ()) { check_matrix_round_trip<float>(); }
 RC_GTEST_PROP(PropertiesDouble, AxisAngleAndRotationVectorRoundTrip, ()) {

@@ -14,6 +14,7 @@ enum class ErrorCode {
   not_orthonormal,   ///< a matrix M with max|MᵀM − I| above the tolerance
   reflection,        ///< an orthonormal matrix with determinant −1: a mirror, not a rotation
   unknown_sequence,  ///< an Euler sequence name that is not one of the 12
+  singular,          ///< the rotation has no value in the asked representation (Gibbs at 180°)
 };
 
 /// Thrown for bad input. `what()` is one sentence that says what was wrong and its value.

@@ -4,8 +4,11 @@
 #include <type_traits>
 
 #include "axis_angle.hpp"
+#include "distance.hpp"
 #include "euler.hpp"
 #include "matrix.hpp"
+#include "random.hpp"
+#include "rodrigues.hpp"
 #include "unit_quaternion.hpp"
 
 namespace quatframe {
@@ -55,6 +58,16 @@ class FrameRotation {
     return FrameRotation(quaternion_from_euler(angles, sequence, frame));
   }
 
+  /// To is From turned about n by θ, from modified Rodrigues parameters tan(θ/4)·n (n in From).
+  static FrameRotation from_mrp(const Vector3<T>& p_in_From) { return FrameRotation(quaternion_from_mrp(p_in_From)); }
+  /// To is From turned about n by θ, from the Gibbs vector tan(θ/2)·n (n in From).
+  static FrameRotation from_gibbs(const Vector3<T>& g_in_From) { return FrameRotation(quaternion_from_gibbs(g_in_From)); }
+  /// A uniformly random rotation from the caller's generator (Shoemake); see random_rotation.
+  template <typename Generator>
+  static FrameRotation random(Generator& generator) {
+    return FrameRotation(random_rotation<T>(generator).normalized());
+  }
+
   /// ^From_To q, unit, with the sign it was built with (see canonical()).
   const Quaternion<T>& quaternion() const { return q_; }
   /// ^From_To M: ^To v = M · ^From v; its columns are From's axes written in To.
@@ -67,6 +80,11 @@ class FrameRotation {
   AxisAngle<T> to_axis_angle() const { return axis_angle_from_quaternion(q_); }
   /// The rotation vector (in From), norm in [0, π], that turns From into To.
   Vector3<T> to_rotation_vector() const { return rotation_vector_from_quaternion(q_); }
+
+  /// Modified Rodrigues parameters tan(θ/4)·n, ‖·‖ ≤ 1.
+  Vector3<T> to_mrp() const { return mrp_from_quaternion(q_); }
+  /// Gibbs vector tan(θ/2)·n; throws Error(singular) for a half turn.
+  Vector3<T> to_gibbs() const { return gibbs_from_quaternion(q_); }
 
   /// ^To_From q = (^From_To q)*.
   FrameRotation<From, To, T> inverse() const {
@@ -105,10 +123,16 @@ class FrameRotation {
   Quaternion<T> q_;
 };
 
-/// True when a and b are the same rotation within tol on the quaternion coefficients (q ≡ −q).
+/// The geodesic angle in [0, π] between two rotations of the same frames.
 template <typename To, typename From, typename T>
-bool is_approx(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b, const T& tol) {
-  return is_same_rotation(a.quaternion(), b.quaternion(), tol);
+T angular_distance(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b) {
+  return angular_distance(a.quaternion(), b.quaternion());
+}
+
+/// True when a and b are the same rotation within `angle_tolerance` radians (geodesic angle).
+template <typename To, typename From, typename T>
+bool is_approx(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b, const T& angle_tolerance) {
+  return angular_distance(a, b) <= angle_tolerance;
 }
 
 }  // namespace quatframe

@@ -1,0 +1,28 @@
+// quatframe representations: how far apart two rotations are.
+#pragma once
+
+#include <cmath>
+
+#include "quaternion.hpp"
+
+namespace quatframe {
+
+/// The geodesic angle in [0, π] between two unit rotations a and b (not checked): the angle of
+/// the turn a⁻¹ ⊗ b, 2·atan2(‖vec‖, |w|). Sign-invariant (q ≡ −q) and exact for tiny angles,
+/// where the textbook 2·acos(|a·b|) loses half the digits.
+template <typename T>
+T angular_distance(const Quaternion<T>& a, const Quaternion<T>& b) {
+  using std::abs;
+  using std::atan2;
+  using std::sqrt;
+  const Quaternion<T> d = a.conjugate() * b;
+  return T(2) * atan2(sqrt(d.vec().squaredNorm()), abs(d.w()));
+}
+
+/// True when a and b are the same rotation within `angle_tolerance` radians of geodesic angle.
+template <typename T>
+bool is_approx_rotation(const Quaternion<T>& a, const Quaternion<T>& b, const T& angle_tolerance) {
+  return angular_distance(a, b) <= angle_tolerance;
+}
+
+}  // namespace quatframe
