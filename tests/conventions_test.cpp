@@ -52,7 +52,8 @@ TEST(Conventions, ActiveIsTheConjugate) {
   const Eigen::Quaterniond eigen_active(Eigen::AngleAxisd(0.8, n));
   EXPECT_TRUE(qf_test::near_quat(quatframe::from_eigen(eigen_active), active, 2 * eps));
   // The active matrix is the transpose of ^A_B M.
-  EXPECT_TRUE(qf_test::near_mat(eigen_active.toRotationMatrix(), quatframe::matrix_from_quaternion(q).transpose(), 4 * eps));
+  EXPECT_TRUE(
+      qf_test::near_mat(eigen_active.toRotationMatrix(), quatframe::matrix_from_quaternion(q).transpose(), 4 * eps));
 }
 
 TEST(Conventions, ScalarLast) {
@@ -72,7 +73,8 @@ TEST(Conventions, JplMatrixAndProduct) {
     EXPECT_TRUE(qf_test::near_mat(quatframe::jpl_product(jb, ja), jpl_product_by_formula(jb, ja), 8 * eps));
     // Composition in the same order: q̄_AC = q̄_BC ⊗ q̄_AB.
     EXPECT_TRUE(qf_test::near_mat(quatframe::to_jpl(b * a), jpl_product_by_formula(jb, ja), 8 * eps));
-    EXPECT_TRUE(qf_test::near_mat(jpl_matrix(jpl_product_by_formula(jb, ja)), jpl_matrix(jb) * jpl_matrix(ja), 16 * eps));
+    EXPECT_TRUE(
+        qf_test::near_mat(jpl_matrix(jpl_product_by_formula(jb, ja)), jpl_matrix(jb) * jpl_matrix(ja), 16 * eps));
     EXPECT_EQ(quatframe::from_jpl(ja), a);
   }
 }
@@ -125,7 +127,8 @@ TEST(Rodrigues, HandValues) {
 TEST(Rodrigues, ShadowSetsAndHugeInputs) {
   const V p(0.3, -0.4, 1.2);  // ‖p‖ > 1
   const V shadow = -p / p.squaredNorm();
-  EXPECT_TRUE(qf_test::same_rotation(quatframe::quaternion_from_mrp(p), quatframe::quaternion_from_mrp(shadow), 4 * eps));
+  EXPECT_TRUE(
+      qf_test::same_rotation(quatframe::quaternion_from_mrp(p), quatframe::quaternion_from_mrp(shadow), 4 * eps));
   EXPECT_LE(quatframe::mrp_from_quaternion(quatframe::quaternion_from_mrp(p)).norm(), 1.0);
   // A Gibbs vector of 1e200 is a half turn about its direction, without overflow.
   const Q huge = quatframe::quaternion_from_gibbs(V(1e200, 0, 0));

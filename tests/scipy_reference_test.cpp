@@ -54,7 +54,8 @@ TEST(Scipy, QuaternionAndMatrix) {
     const Q q = quatframe::from_scipy_quat(vec4(c["quat"]));
     const M scipy_B_A = mat3(c["matrix"]);
     // scipy's matrix is ^B_A M; quatframe's ^A_B M is its transpose.
-    EXPECT_TRUE(qf_test::near_mat(quatframe::matrix_from_quaternion(q), M(scipy_B_A.transpose()), 4 * eps)) << c["kind"];
+    EXPECT_TRUE(qf_test::near_mat(quatframe::matrix_from_quaternion(q), M(scipy_B_A.transpose()), 4 * eps))
+        << c["kind"];
     EXPECT_TRUE(qf_test::same_rotation(quatframe::quaternion_from_matrix(M(scipy_B_A.transpose())), q, 4 * eps))
         << c["kind"];
     EXPECT_TRUE(qf_test::near_mat(quatframe::to_scipy_quat(q), vec4(c["quat"]), 0.0));
@@ -101,7 +102,8 @@ TEST(Scipy, EulerAnglesAllSequences) {
       const auto frame = intrinsic ? EulerFrame::intrinsic : EulerFrame::extrinsic;
       const V scipy_angles = vec3(angles_json);
       const auto e = quatframe::euler_from_quaternion(q, seq, frame);
-      const double lock_value = seq.is_proper() ? (scipy_angles(1) > 1 ? pi : 0.0) : (scipy_angles(1) > 0 ? pi / 2 : -pi / 2);
+      const double lock_value =
+          seq.is_proper() ? (scipy_angles(1) > 1 ? pi : 0.0) : (scipy_angles(1) > 0 ? pi / 2 : -pi / 2);
       const bool near_lock = std::abs(scipy_angles(1) - lock_value) <= 1e-6;
       // The angles quatframe returns always rebuild the rotation.
       EXPECT_TRUE(qf_test::same_rotation(quatframe::quaternion_from_euler(e.angles, seq, frame), q, 8 * eps))
@@ -115,8 +117,8 @@ TEST(Scipy, EulerAnglesAllSequences) {
         const double delta = std::abs(scipy_angles(1) - lock_value);
         const double tol = 1e-12 + 10 * eps / delta;
         EXPECT_NEAR(e.angles(1), scipy_angles(1), tol) << c["kind"] << " " << name;
-        EXPECT_TRUE(wrap_equal(e.angles(0), scipy_angles(0), tol)) << c["kind"] << " " << name << " " << e.angles(0)
-                                                                   << " vs " << scipy_angles(0);
+        EXPECT_TRUE(wrap_equal(e.angles(0), scipy_angles(0), tol))
+            << c["kind"] << " " << name << " " << e.angles(0) << " vs " << scipy_angles(0);
         EXPECT_TRUE(wrap_equal(e.angles(2), scipy_angles(2), tol)) << c["kind"] << " " << name;
       } else {
         ++compared_as_rotations;

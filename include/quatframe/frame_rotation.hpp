@@ -61,7 +61,9 @@ class FrameRotation {
   /// To is From turned about n by θ, from modified Rodrigues parameters tan(θ/4)·n (n in From).
   static FrameRotation from_mrp(const Vector3<T>& p_in_From) { return FrameRotation(quaternion_from_mrp(p_in_From)); }
   /// To is From turned about n by θ, from the Gibbs vector tan(θ/2)·n (n in From).
-  static FrameRotation from_gibbs(const Vector3<T>& g_in_From) { return FrameRotation(quaternion_from_gibbs(g_in_From)); }
+  static FrameRotation from_gibbs(const Vector3<T>& g_in_From) {
+    return FrameRotation(quaternion_from_gibbs(g_in_From));
+  }
   /// A uniformly random rotation from the caller's generator (Shoemake); see random_rotation.
   template <typename Generator>
   static FrameRotation random(Generator& generator) {

@@ -102,3 +102,28 @@ cli_test(seq_without_euler RC nonzero ERR "apply only to euler" ARGS convert --f
 cli_test(missing_to RC nonzero ERR "^quatframe: --to is required" ARGS convert --from quat 1 0 0 0)
 cli_test(tolerance_option RC nonzero ERR "norm is 1.00001, not 1 \\(tolerance 1e-09\\)"
   ARGS convert --from quat --to quat --tolerance 1e-9 1.00001 0 0 0)
+
+# Other Euler sequences, MRP and Gibbs, quaternion conventions. Expected digits are scipy's
+# (Rotation.from_euler / as_mrp / as_quat, python3-scipy), to 13 significant digits.
+cli_test(euler_zxz_extrinsic RC 0 OUT "^0.925416578398[0-9]* -0.171010071662[0-9]* -0.030153689607[0-9]* -0.336824088833[0-9]*\n$"
+  ARGS convert --from euler --seq zxz --extrinsic --degrees --to quat 10 20 30)
+cli_test(euler_yxy_intrinsic RC 0 OUT "^0.925416578398[0-9]* -0.171010071662[0-9]* -0.336824088833[0-9]* -0.030153689607[0-9]*\n$"
+  ARGS convert --from euler --seq yxy --intrinsic --degrees --to quat 10 20 30)
+cli_test(rotvec_to_mrp RC 0 OUT "^0.0250731727820[0-9]* -0.0501463455641[0-9]* 0.0752195183462[0-9]*\n$"
+  ARGS convert --from rotvec --to mrp 0.1 -0.2 0.3)
+cli_test(rotvec_to_gibbs RC 0 OUT "^0.0505916173589[0-9]* -0.101183234717[0-9]* 0.151774852076[0-9]*\n$"
+  ARGS convert --from rotvec --to gibbs 0.1 -0.2 0.3)
+cli_test(gibbs_json RC 0 OUT "^\\{\"gibbs\":\\[0.0,0.0,1.0\\]\\}\n$" ARGS convert --from axis-angle --degrees --to gibbs --json 0 0 1 90)
+cli_test(mrp_to_quat RC 0 OUT "^0.707106781186547[56] 0 0 -0.707106781186547[56]\n$"
+  ARGS convert --from mrp --to quat 0 0 0.41421356237309503)
+cli_test(gibbs_half_turn RC nonzero ERR "^quatframe: Gibbs vector is infinite for a 180° turn" ARGS convert --from quat --to gibbs 0 1 0 0)
+cli_test(scipy_quat_in RC 0 OUT "^0.1 -0.2 0.3\n$" ARGS convert --from quat --active --scalar-last --to rotvec
+  0.049708843324859475 -0.09941768664971895 0.14912652997457843 0.9825509821552589)
+cli_test(scipy_quat_out RC 0 OUT "^0.04970884332485[0-9]* -0.0994176866497[0-9]* 0.1491265299745[0-9]* 0.982550982155[0-9]*\n$"
+  ARGS convert --from rotvec --to quat --active --scalar-last 0.1 -0.2 0.3)
+cli_test(active_both_sides RC 0 OUT "^0.5 0.5 0.5 0.5\n$" ARGS convert --from quat --active --to quat 0.5 0.5 0.5 0.5)
+cli_test(active_json RC 0 OUT "^\\{\"active\":true,\"order\":\"wxyz\",\"quat\":\\[0.7071067811865476,0.0,0.0,0.7071067811865476\\]\\}\n$"
+  ARGS convert --from axis-angle --degrees --to quat --active --json 0 0 1 90)
+cli_test(jpl RC 0 OUT "^0 0 0.7071067811865476 0.7071067811865476\n$" ARGS convert --from axis-angle --degrees --to quat --jpl 0 0 1 90)
+cli_test(jpl_excludes_active RC nonzero ERR "^quatframe: --(jpl excludes --active|active excludes --jpl)" ARGS convert --from quat --to quat --jpl --active 1 0 0 0)
+cli_test(active_needs_quat RC nonzero ERR "apply only to quat" ARGS convert --from matrix --to euler --active --seq zyx --intrinsic 1 0 0 0 1 0 0 0 1)

@@ -30,6 +30,8 @@ std::size_t value_count(Format f) {
     case Format::rotvec:
       return 3;
     case Format::euler:
+    case Format::mrp:
+    case Format::gibbs:
       return 3;
   }
   return 0;
@@ -47,6 +49,10 @@ const char* value_names(Format f) {
       return "rotvec (rx ry rz)";
     case Format::euler:
       return "euler (3 angles in the order applied)";
+    case Format::mrp:
+      return "mrp (3 modified Rodrigues parameters)";
+    case Format::gibbs:
+      return "gibbs (3 Gibbs vector components)";
   }
   return "";
 }
@@ -59,9 +65,10 @@ Q read_rotation(const ConvertOptions& o, const std::vector<Real>& v) {
   }
   switch (o.from) {
     case Format::quat: {
-      const Q q(v[0], v[1], v[2], v[3]);
-      check_unit_quaternion(q, o.tolerance);
-      return q.normalized();
+      const Q written = o.scalar_last ? Q(v[3], v[0], v[1], v[2]) : Q(v[0], v[1], v[2], v[3]);
+      check_unit_quaternion(written, o.tolerance);
+      const Q q = written.normalized();
+      return o.active ? frame_from_active(q) : q;
     }
     case Format::matrix: {
       M m;
@@ -75,6 +82,10 @@ Q read_rotation(const ConvertOptions& o, const std::vector<Real>& v) {
     case Format::euler:
       return quaternion_from_euler(V(to_radians(o, v[0]), to_radians(o, v[1]), to_radians(o, v[2])), *o.sequence,
                                    *o.frame);
+    case Format::mrp:
+      return quaternion_from_mrp(V(v[0], v[1], v[2]));
+    case Format::gibbs:
+      return quaternion_from_gibbs(V(v[0], v[1], v[2]));
   }
   throw InputError("unknown input format");
 }
@@ -100,9 +111,20 @@ std::string text_line(std::initializer_list<Real> values) {
 std::string write_rotation(const ConvertOptions& o, const Q& q_in) {
   const Q q = canonical(q_in);
   switch (o.to) {
-    case Format::quat:
-      if (o.json) return nlohmann::json{{"quat", doubles({q.w(), q.x(), q.y(), q.z()})}}.dump();
-      return text_line({q.w(), q.x(), q.y(), q.z()});
+    case Format::quat: {
+      const Q out = o.active ? canonical(active_from_frame(q)) : q;
+      const Vector4<Real> c = o.scalar_last ? to_scalar_last(out) : out.wxyz();
+      if (o.json) {
+        nlohmann::json j{{"quat", doubles({c(0), c(1), c(2), c(3)})}};
+        if (o.active || o.scalar_last) {  // say so whenever it is not the default (w x y z, frame rotation)
+          j["order"] = o.scalar_last ? "xyzw" : "wxyz";
+          j["active"] = o.active;
+        }
+        return j.dump();
+      }
+
+      return text_line({c(0), c(1), c(2), c(3)});
+    }
     case Format::matrix: {
       const M m = matrix_from_quaternion(q);
       if (o.json) {
@@ -129,6 +151,16 @@ std::string write_rotation(const ConvertOptions& o, const Q& q_in) {
       const Real x = from_radians(o, r.x()), y = from_radians(o, r.y()), z = from_radians(o, r.z());
       if (o.json) return nlohmann::json{{"rotvec", doubles({x, y, z})}}.dump();
       return text_line({x, y, z});
+    }
+    case Format::mrp: {
+      const V p = mrp_from_quaternion(q);
+      if (o.json) return nlohmann::json{{"mrp", doubles({p.x(), p.y(), p.z()})}}.dump();
+      return text_line({p.x(), p.y(), p.z()});
+    }
+    case Format::gibbs: {
+      const V g = gibbs_from_quaternion(q);
+      if (o.json) return nlohmann::json{{"gibbs", doubles({g.x(), g.y(), g.z()})}}.dump();
+      return text_line({g.x(), g.y(), g.z()});
     }
     case Format::euler: {
       const EulerAngles<Real> e = euler_from_quaternion(q, *o.sequence, *o.frame);
@@ -163,8 +195,10 @@ Format parse_format(const std::string& name, const char* option) {
   if (name == "axis-angle") return Format::axis_angle;
   if (name == "rotvec") return Format::rotvec;
   if (name == "euler") return Format::euler;
-  throw InputError(
-      fmt::format("unknown format '{}' for {}: use quat, matrix, axis-angle, rotvec or euler", name, option));
+  if (name == "mrp") return Format::mrp;
+  if (name == "gibbs") return Format::gibbs;
+  throw InputError(fmt::format("unknown format '{}' for {}: use quat, matrix, axis-angle, rotvec, euler, mrp or gibbs",
+                               name, option));
 }
 
 void check_options(const ConvertOptions& o) {
@@ -173,6 +207,8 @@ void check_options(const ConvertOptions& o) {
     throw InputError("euler needs --seq, one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz");
   if (euler && !o.frame) throw InputError("euler needs exactly one of --intrinsic or --extrinsic");
   if (!euler && (o.sequence || o.frame)) throw InputError("--seq, --intrinsic and --extrinsic apply only to euler");
+  const bool quat = o.from == Format::quat || o.to == Format::quat;
+  if (!quat && (o.active || o.scalar_last)) throw InputError("--active, --scalar-last and --jpl apply only to quat");
   if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) throw InputError("--tolerance must be a positive number");
 }
 

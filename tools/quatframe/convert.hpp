@@ -13,9 +13,10 @@
 
 namespace quatframe::tool {
 
-enum class Format { quat, matrix, axis_angle, rotvec, euler };
+enum class Format { quat, matrix, axis_angle, rotvec, euler, mrp, gibbs };
 
-/// Parses "quat", "matrix", "axis-angle", "rotvec" or "euler"; throws InputError naming `option`.
+/// Parses "quat", "matrix", "axis-angle", "rotvec", "euler", "mrp" or "gibbs"; throws InputError
+/// naming `option`.
 Format parse_format(const std::string& name, const char* option);
 
 struct ConvertOptions {
@@ -24,6 +25,8 @@ struct ConvertOptions {
   std::optional<EulerSequence> sequence;  // required when either side is euler
   std::optional<EulerFrame> frame;        // intrinsic or extrinsic, required with it
   bool degrees = false;                   // angles in and out in degrees
+  bool active = false;                    // quaternions are active: they turn A's axes onto B's (the conjugate)
+  bool scalar_last = false;               // quaternions are written (x, y, z, w)
   bool json = false;                      // one JSON object per rotation
   Real tolerance = default_tolerance<Real>();
 };

@@ -39,14 +39,18 @@ int main(int argc, char** argv) {
       "convert",
       "Convert a rotation ^A_B (B relative to A) between representations.\n"
       "Formats: quat (w x y z), matrix (9 numbers, row-major ^A_B M), axis-angle (ax ay az angle: B = A turned\n"
-      "by angle about the axis given in A), rotvec (3 numbers), euler (3 angles in the order applied).\n"
+      "by angle about the axis given in A), rotvec (3 numbers), euler (3 angles in the order applied),\n"
+      "mrp (tan(θ/4)·axis), gibbs (tan(θ/2)·axis).\n"
       "With no VALUES, reads one rotation per line from standard input and writes one result per line.");
   std::string from_name, to_name, seq_name;
   bool intrinsic = false, extrinsic = false, degrees = false, json = false;
+  bool active = false, scalar_last = false, jpl = false;
   double tolerance = static_cast<double>(quatframe::default_tolerance<Real>());
   std::vector<std::string> values;
-  convert->add_option("--from", from_name, "Input format: quat, matrix, axis-angle, rotvec, euler")->required();
-  convert->add_option("--to", to_name, "Output format: quat, matrix, axis-angle, rotvec, euler")->required();
+  convert->add_option("--from", from_name, "Input format: quat, matrix, axis-angle, rotvec, euler, mrp, gibbs")
+      ->required();
+  convert->add_option("--to", to_name, "Output format: quat, matrix, axis-angle, rotvec, euler, mrp, gibbs")
+      ->required();
   convert->add_option("--seq", seq_name,
                       "Euler sequence, axes in the order applied: xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz");
   auto* intrinsic_flag =
@@ -54,6 +58,16 @@ int main(int argc, char** argv) {
   auto* extrinsic_flag = convert->add_flag("--extrinsic", extrinsic, "Euler turns about the fixed start frame's axes");
   intrinsic_flag->excludes(extrinsic_flag);
   convert->add_flag("--degrees", degrees, "Angles (Euler, axis-angle, rotvec) in degrees, in and out");
+  auto* active_flag = convert->add_flag(
+      "--active", active,
+      "Quaternions (in and out) are active: they turn A's axes onto B's, as Eigen, scipy and ROS build them; "
+      "the conjugate of ^A_B q");
+  auto* scalar_last_flag = convert->add_flag("--scalar-last", scalar_last,
+                                             "Quaternions (in and out) are written x y z w, as scipy and ROS do");
+  auto* jpl_flag = convert->add_flag("--jpl", jpl,
+                                     "Quaternions (in and out) are JPL (x y z w, i·j = -k) of the same frame rotation; "
+                                     "the same numbers as --active --scalar-last");
+  jpl_flag->excludes(active_flag)->excludes(scalar_last_flag);
   convert->add_flag("--json", json, "One JSON object per rotation");
   convert->add_option(
       "--tolerance", tolerance,
@@ -85,6 +99,8 @@ int main(int argc, char** argv) {
     if (intrinsic) options.frame = quatframe::EulerFrame::intrinsic;
     if (extrinsic) options.frame = quatframe::EulerFrame::extrinsic;
     options.degrees = degrees;
+    options.active = active || jpl;
+    options.scalar_last = scalar_last || jpl;
     options.json = json;
     options.tolerance = tolerance;
     check_options(options);
