@@ -15,7 +15,14 @@ target_include_directories(quatframe INTERFACE
 target_link_libraries(quatframe INTERFACE Eigen3::Eigen)
 target_compile_features(quatframe INTERFACE cxx_std_17)
 
-install(TARGETS quatframe EXPORT quatframeTargets)
+# The frames-file loader (<quatframe/frames_file.hpp>) also needs toml++.
+find_package(tomlplusplus 3 REQUIRED)
+add_library(quatframe_frames_file INTERFACE)
+add_library(quatframe::frames_file ALIAS quatframe_frames_file)
+set_target_properties(quatframe_frames_file PROPERTIES EXPORT_NAME frames_file)
+target_link_libraries(quatframe_frames_file INTERFACE quatframe tomlplusplus::tomlplusplus)
+
+install(TARGETS quatframe quatframe_frames_file EXPORT quatframeTargets)
 install(DIRECTORY include/quatframe DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(QUATFRAME_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/quatframe)
 install(EXPORT quatframeTargets NAMESPACE quatframe:: DESTINATION ${QUATFRAME_CMAKE_DIR})

@@ -11,10 +11,14 @@ add_executable(quatframe_tests
   frame_rotation_test.cpp
   properties_test.cpp
   conventions_test.cpp
-  scipy_reference_test.cpp)
-target_link_libraries(quatframe_tests PRIVATE quatframe::quatframe GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest
+  scipy_reference_test.cpp
+  transform_test.cpp
+  frame_graph_test.cpp
+  frames_file_test.cpp)
+target_link_libraries(quatframe_tests PRIVATE quatframe::quatframe quatframe::frames_file GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest
   nlohmann_json::nlohmann_json)
-target_compile_definitions(quatframe_tests PRIVATE QUATFRAME_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+target_compile_definitions(quatframe_tests PRIVATE QUATFRAME_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
+  QUATFRAME_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 target_compile_options(quatframe_tests PRIVATE ${QUATFRAME_WARNINGS})
 include(GoogleTest)
 gtest_discover_tests(quatframe_tests DISCOVERY_TIMEOUT 60)
@@ -40,6 +44,17 @@ quatframe_static_test(mismatched_assignment_fails frame_chain.cpp
   DEFINES QUATFRAME_MISMATCHED_ASSIGNMENT EXPECT_ERROR "FrameRotation<.*C.*A")
 quatframe_static_test(inverse_is_not_same_type_fails frame_chain.cpp
   DEFINES QUATFRAME_INVERSE_AS_SAME_TYPE EXPECT_ERROR "conversion from|cannot convert|no viable conversion")
+quatframe_static_test(transforms_compile transform_types.cpp)
+quatframe_static_test(point_plus_point_fails transform_types.cpp
+  DEFINES QUATFRAME_POINT_PLUS_POINT EXPECT_ERROR "no match for .*operator\\+.*Point.*Point")
+quatframe_static_test(transform_of_bare_vector_fails transform_types.cpp
+  DEFINES QUATFRAME_TRANSFORM_RAW_VECTOR EXPECT_ERROR "wrap it in Point<From> or Direction<From>")
+quatframe_static_test(point_in_wrong_frame_fails transform_types.cpp
+  DEFINES QUATFRAME_POINT_WRONG_FRAME EXPECT_ERROR "the point is not in the transform's From frame")
+quatframe_static_test(mismatched_transforms_fail transform_types.cpp
+  DEFINES QUATFRAME_TRANSFORM_MISMATCH EXPECT_ERROR "frames do not chain")
+quatframe_static_test(point_as_direction_fails transform_types.cpp
+  DEFINES QUATFRAME_POINT_BECOMES_DIRECTION EXPECT_ERROR "conversion from .*Point.* to non-scalar type .*Direction")
 
 # The installed package, used by a consumer project as a user would.
 add_test(NAME install.consumer

@@ -24,12 +24,10 @@ struct RelativeRotation {
 /// (^A_G q)* ⊗ ^B_G q = (cos θ/2, sin θ/2 · ^A r) the same axis in A (active sense). Both
 /// products have the same scalar part; one sign (w ≥ 0 of the first) is applied to both, so
 /// that at θ = π the two axes still agree.
-template <typename G, typename A, typename B, typename T>
-RelativeRotation<T> relative_rotation(const FrameRotation<G, A, T>& G_from_A, const FrameRotation<G, B, T>& G_from_B) {
+template <typename T>
+RelativeRotation<T> relative_rotation(const Quaternion<T>& q_A_G, const Quaternion<T>& q_B_G) {
   using std::atan2;
   using std::sqrt;
-  const Quaternion<T>& q_A_G = G_from_A.quaternion();
-  const Quaternion<T>& q_B_G = G_from_B.quaternion();
   Quaternion<T> in_global = q_B_G * q_A_G.conjugate();
   Quaternion<T> in_first = q_A_G.conjugate() * q_B_G;
   if (in_global.w() < T(0)) {
@@ -42,13 +40,19 @@ RelativeRotation<T> relative_rotation(const FrameRotation<G, A, T>& G_from_A, co
   if (s_global == T(0) || s_first == T(0)) {
     out.angle = T(0);
     out.axis_in_first = Vector3<T>(T(1), T(0), T(0));
-    out.axis_in_global = G_from_A * out.axis_in_first;
+    out.axis_in_global = transform(q_A_G, out.axis_in_first);
     return out;
   }
   out.angle = T(2) * atan2(s_global, in_global.w());
   out.axis_in_global = in_global.vec() / s_global;
   out.axis_in_first = in_first.vec() / s_first;
   return out;
+}
+
+/// The typed form: attitudes G_from_A = ^A_G q and G_from_B = ^B_G q in the same global frame G.
+template <typename G, typename A, typename B, typename T>
+RelativeRotation<T> relative_rotation(const FrameRotation<G, A, T>& G_from_A, const FrameRotation<G, B, T>& G_from_B) {
+  return relative_rotation(G_from_A.quaternion(), G_from_B.quaternion());
 }
 
 }  // namespace quatframe

@@ -15,6 +15,13 @@ enum class ErrorCode {
   reflection,        ///< an orthonormal matrix with determinant −1: a mirror, not a rotation
   unknown_sequence,  ///< an Euler sequence name that is not one of the 12
   singular,          ///< the rotation has no value in the asked representation (Gibbs at 180°)
+  unknown_frame,     ///< a frame name the graph does not hold
+  duplicate_frame,   ///< a frame defined twice
+  cycle,             ///< frames whose parents lead back to themselves
+  disconnected,      ///< two frames in separate trees: no transform joins them
+  needs_time,        ///< a lookup through a moving frame without a time
+  out_of_range,      ///< a time outside a moving frame's data (no extrapolation asked)
+  bad_file,          ///< a frames file that cannot be read or parsed, or has a wrong or unknown key
 };
 
 /// Thrown for bad input. `what()` is one sentence that says what was wrong and its value.

@@ -1,0 +1,269 @@
+// quatframe frames: a runtime tree of named frames, static or moving, for frames known only as data.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "interpolation.hpp"
+#include "transform.hpp"
+
+namespace quatframe {
+
+/// What a lookup may do beyond a moving frame's data.
+enum class Extrapolation {
+  refuse,  ///< a time outside [first, last] sample is Error(out_of_range), naming the range
+  allow,   ///< continue along the nearest two samples (constant angular and linear rate)
+};
+
+/// One frame as the graph lists it.
+struct FrameInfo {
+  std::string name;
+  std::string parent;  ///< empty for a root
+  bool moving;         ///< defined by a time series of transforms
+  int depth;           ///< 0 for a root
+};
+
+/// Named frames in a forest: each frame but a root is defined relative to its parent by
+/// `parent_from_frame`, a RigidTransform whose rotation is ^frame_parent q (it carries the
+/// frame's coordinates into the parent: the frame's attitude in its parent) and whose
+/// translation is the frame's origin written in the parent — a pose of the frame in its parent,
+/// as tf2 stores it. A frame is static or moving (a time series of such poses, kept for a
+/// bounded time window). Lookups join any two frames of the same tree through their lowest
+/// common ancestor.
+///
+/// Every mutating call validates first and changes nothing when it throws.
+template <typename T = double>
+class BasicFrameGraph {
+ public:
+  using Transform = RigidTransform<T>;
+
+  /// Adds a root frame (no parent). Throws Error(duplicate_frame) or, for an empty name,
+  /// Error(unknown_frame).
+  void add_root(const std::string& name) {
+    check_new_name(name);
+    Node n;
+    n.depth = 0;
+    nodes_.emplace(name, std::move(n));
+    order_.push_back(name);
+  }
+
+  /// Adds a static frame under `parent`. Throws Error(duplicate_frame), Error(unknown_frame) for
+  /// an unknown parent, Error(cycle) when a frame is its own parent, and what
+  /// check_unit_quaternion throws for the rotation (non-finite translation: Error(non_finite)).
+  void add_frame(const std::string& name, const std::string& parent, const Transform& parent_from_frame,
+                 const T& tol = default_tolerance<T>()) {
+    check_new_child(name, parent);
+    Node n;
+    n.parent = parent;
+    n.depth = nodes_.at(parent).depth + 1;
+    n.fixed = checked(parent_from_frame, tol);
+    nodes_.emplace(name, std::move(n));
+    order_.push_back(name);
+  }
+
+  /// Adds a moving frame under `parent`, with no samples yet; samples older than `window`
+  /// seconds before the newest are dropped (a window ≤ 0 or infinite keeps all).
+  void add_moving_frame(const std::string& name, const std::string& parent, const T& window) {
+    check_new_child(name, parent);
+    if (std::isnan(static_cast<double>(detail::plain_value(window)))) {
+      throw Error(ErrorCode::non_finite, "window of frame '" + name + "' is NaN");
+    }
+    Node n;
+    n.parent = parent;
+    n.depth = nodes_.at(parent).depth + 1;
+    n.moving = true;
+    n.window = window;
+    nodes_.emplace(name, std::move(n));
+    order_.push_back(name);
+  }
+
+  /// Records the pose of moving frame `name` in its parent at `time` (seconds; any order,
+  /// an equal time replaces). Throws Error(unknown_frame), Error(needs_time) for a static frame,
+  /// Error(non_finite), and the rotation's check.
+  void add_sample(const std::string& name, const T& time, const Transform& parent_from_frame,
+                  const T& tol = default_tolerance<T>()) {
+    Node& n = node(name);
+    if (!n.moving) throw Error(ErrorCode::needs_time, "frame '" + name + "' is static: it takes no samples");
+    detail::require_finite("sample time", time);
+    const Transform t = checked(parent_from_frame, tol);
+    auto it = std::lower_bound(n.samples.begin(), n.samples.end(), time,
+                               [](const Sample& s, const T& value) { return s.time < value; });
+    if (it != n.samples.end() && it->time == time) {
+      it->pose = t;
+    } else {
+      n.samples.insert(it, Sample{time, t});
+    }
+    if (n.window > T(0) && detail::is_finite(n.window)) {
+      const T oldest_kept = n.samples.back().time - n.window;
+      while (n.samples.size() > 1 && n.samples.front().time < oldest_kept) n.samples.pop_front();
+    }
+  }
+
+  bool contains(const std::string& name) const { return nodes_.count(name) != 0; }
+  /// The parent's name, empty for a root. Throws Error(unknown_frame).
+  const std::string& parent(const std::string& name) const { return node(name).parent; }
+  /// How many samples a moving frame holds now (0 for a static frame).
+  std::size_t sample_count(const std::string& name) const { return node(name).samples.size(); }
+  /// The time range [first, last] of a moving frame's samples. Throws Error(out_of_range) when empty.
+  std::pair<T, T> time_range(const std::string& name) const {
+    const Node& n = node(name);
+    if (n.samples.empty()) throw Error(ErrorCode::out_of_range, "moving frame '" + name + "' has no samples");
+    return {n.samples.front().time, n.samples.back().time};
+  }
+
+  /// Every frame, each tree depth first from its root, children in the order they were added.
+  std::vector<FrameInfo> frames() const {
+    std::vector<FrameInfo> out;
+    for (const std::string& name : order_) {
+      if (node(name).parent.empty()) list_subtree(name, out);
+    }
+    return out;
+  }
+
+  /// target_from_source: carries source coordinates into target (rotation ^source_target q,
+  /// translation = source's origin in target). Static frames only on the path; throws
+  /// Error(unknown_frame), Error(disconnected) for frames in separate trees, Error(needs_time)
+  /// when the path holds a moving frame.
+  Transform lookup(const std::string& target, const std::string& source) const {
+    return lookup_impl(target, source, nullptr, Extrapolation::refuse);
+  }
+  /// The same at `time`, interpolating moving frames (slerp for rotation, linear for origin)
+  /// and refusing times outside their data unless `extrapolation` allows it.
+  Transform lookup(const std::string& target, const std::string& source, const T& time,
+                   Extrapolation extrapolation = Extrapolation::refuse) const {
+    detail::require_finite("lookup time", time);
+    return lookup_impl(target, source, &time, extrapolation);
+  }
+
+ private:
+  struct Sample {
+    T time;
+    Transform pose;
+  };
+  struct Node {
+    std::string parent;
+    int depth = 0;
+    bool moving = false;
+    Transform fixed = Transform::identity();
+    std::deque<Sample> samples;
+    T window = T(0);
+  };
+
+  static Transform checked(const Transform& t, const T& tol) {
+    check_unit_quaternion(t.rotation, tol);
+    detail::require_finite("origin", t.translation.x(), t.translation.y(), t.translation.z());
+    return {t.rotation.normalized(), t.translation};
+  }
+
+  void check_new_name(const std::string& name) const {
+    if (name.empty()) throw Error(ErrorCode::unknown_frame, "a frame needs a name");
+    if (contains(name)) throw Error(ErrorCode::duplicate_frame, "frame '" + name + "' is defined twice");
+  }
+  void check_new_child(const std::string& name, const std::string& parent) const {
+    check_new_name(name);
+    if (name == parent) throw Error(ErrorCode::cycle, "frame '" + name + "' cannot be its own parent");
+    if (!contains(parent)) {
+      throw Error(ErrorCode::unknown_frame, "parent '" + parent + "' of frame '" + name + "' is not defined");
+    }
+  }
+
+  const Node& node(const std::string& name) const {
+    const auto it = nodes_.find(name);
+    if (it == nodes_.end()) throw Error(ErrorCode::unknown_frame, "unknown frame '" + name + "'" + known_names());
+    return it->second;
+  }
+  Node& node(const std::string& name) {
+    return const_cast<Node&>(static_cast<const BasicFrameGraph&>(*this).node(name));
+  }
+  std::string known_names() const {
+    if (order_.empty()) return " (the graph is empty)";
+    std::string out = " (known:";
+    for (std::size_t i = 0; i < order_.size() && i < 12; ++i) out += " " + order_[i];
+    return out + (order_.size() > 12 ? " …)" : ")");
+  }
+
+  void list_subtree(const std::string& name, std::vector<FrameInfo>& out) const {
+    const Node& n = node(name);
+    out.push_back({name, n.parent, n.moving, n.depth});
+    for (const std::string& child : order_) {
+      if (node(child).parent == name) list_subtree(child, out);
+    }
+  }
+
+  /// parent_from_frame of one edge, at a time if it moves.
+  Transform edge(const std::string& name, const Node& n, const T* time, Extrapolation extrapolation) const {
+    if (!n.moving) return n.fixed;
+    if (time == nullptr) {
+      throw Error(ErrorCode::needs_time, "frame '" + name + "' moves: the lookup needs a time");
+    }
+    if (n.samples.empty()) throw Error(ErrorCode::out_of_range, "moving frame '" + name + "' has no samples");
+    const T t = *time;
+    const T first = n.samples.front().time, last = n.samples.back().time;
+    const bool outside = t < first || t > last;
+    if (outside && extrapolation == Extrapolation::refuse) {
+      throw Error(ErrorCode::out_of_range, "time " + detail::str(t) + " is outside the data of frame '" + name +
+                                               "': [" + detail::str(first) + ", " + detail::str(last) + "]");
+    }
+    if (n.samples.size() == 1) return n.samples.front().pose;
+    // The bracketing pair, or the nearest pair when extrapolating.
+    auto hi = std::lower_bound(n.samples.begin(), n.samples.end(), t,
+                               [](const Sample& s, const T& value) { return s.time < value; });
+    if (hi != n.samples.end() && hi->time == t) return hi->pose;
+    if (hi == n.samples.begin()) ++hi;
+    if (hi == n.samples.end()) --hi;
+    const Sample& a = *(hi - 1);
+    const Sample& b = *hi;
+    const T s = (t - a.time) / (b.time - a.time);
+    return {slerp(a.pose.rotation, b.pose.rotation, s),
+            a.pose.translation + s * (b.pose.translation - a.pose.translation)};
+  }
+
+  /// ancestor_from_frame along the chain from `name` up to (not including) `ancestor`.
+  Transform up_to(const std::string& name, const std::string& ancestor, const T* time, Extrapolation ex) const {
+    Transform acc = Transform::identity();
+    std::string cur = name;
+    while (cur != ancestor) {
+      const Node& n = node(cur);
+      acc = edge(cur, n, time, ex) * acc;
+      cur = n.parent;
+    }
+    return acc;
+  }
+
+  Transform lookup_impl(const std::string& target, const std::string& source, const T* time, Extrapolation ex) const {
+    // Lowest common ancestor: walk the deeper one up until the two meet.
+    std::string a = source, b = target;
+    while (node(a).depth > node(b).depth) a = node(a).parent;
+    while (node(b).depth > node(a).depth) b = node(b).parent;
+    while (a != b) {
+      const std::string& pa = node(a).parent;
+      const std::string& pb = node(b).parent;
+      if (pa.empty() || pb.empty()) {
+        throw Error(ErrorCode::disconnected, "frames '" + source + "' and '" + target +
+                                                 "' are in separate trees (roots '" + root_of(source) + "' and '" +
+                                                 root_of(target) + "')");
+      }
+      a = pa;
+      b = pb;
+    }
+    const Transform lca_from_source = up_to(source, a, time, ex);
+    const Transform lca_from_target = up_to(target, a, time, ex);
+    return lca_from_target.inverse() * lca_from_source;
+  }
+
+  std::string root_of(std::string name) const {
+    while (!node(name).parent.empty()) name = node(name).parent;
+    return name;
+  }
+
+  std::map<std::string, Node> nodes_;
+  std::vector<std::string> order_;  // insertion order
+};
+
+using FrameGraph = BasicFrameGraph<double>;
+
+}  // namespace quatframe

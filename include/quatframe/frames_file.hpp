@@ -1,0 +1,318 @@
+// quatframe frames: the frames file (TOML) loader — the one place the library reads a file.
+// Needs toml++ (Debian libtomlplusplus-dev); link quatframe::frames_file.
+//
+//   [frames.A]                      # no parent: a root
+//   [frames.B]
+//   parent = "A"
+//   axis = [0, 0, 1]                # B = A turned 90° about A's z (axis in the parent)
+//   angle_deg = 90
+//   origin_in_parent = [1, 0, 0]    # optional: B's origin written in A
+//
+// Each frame gives at most one rotation (none: the identity): `axis` with `angle_deg` or
+// `angle_rad`; `quat = [w, x, y, z]` (^parent_frame q, scalar first, frame rotation);
+// `matrix = [[..], [..], [..]]` (^parent_frame M, rows); `euler = { seq = "zyx", kind =
+// "intrinsic" | "extrinsic", angles_deg | angles_rad = [a1, a2, a3] }`. A moving frame has
+// `window` (seconds kept) and `[[frames.X.samples]]`, each with `time` and the same keys.
+// Unknown keys are errors, so a misspelt key is never silently ignored.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "frame_graph.hpp"
+
+namespace quatframe {
+
+/// A bad frames file: `what()` is "FILE:LINE: KEY: problem". Its code() is the library's code
+/// for the problem (bad_file for syntax and keys, cycle, duplicate_frame, not_unit, …).
+class FrameFileError : public Error {
+ public:
+  FrameFileError(ErrorCode code, const std::string& file, std::size_t line, const std::string& key,
+                 const std::string& problem)
+      : Error(code, file + ":" + std::to_string(line) + ": " + (key.empty() ? "" : key + ": ") + problem),
+        file_(file),
+        line_(line),
+        key_(key) {}
+  const std::string& file() const { return file_; }
+  std::size_t line() const { return line_; }
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string file_;
+  std::size_t line_;
+  std::string key_;
+};
+
+namespace detail {
+
+class FramesFileReader {
+ public:
+  explicit FramesFileReader(std::string file) : file_(std::move(file)) {}
+
+  FrameGraph read(std::string_view text) {
+    toml::table root;
+    try {
+      root = toml::parse(text, file_);
+    } catch (const toml::parse_error& e) {
+      throw FrameFileError(ErrorCode::bad_file, file_, e.source().begin.line, "", std::string(e.description()));
+    }
+    for (const auto& [key, node] : root) {
+      if (key.str() != "frames")
+        fail(node, std::string(key.str()), "unknown key (the file holds [frames.NAME] tables)");
+    }
+    const toml::table* frames = root["frames"].as_table();
+    if (frames == nullptr) {
+      throw FrameFileError(ErrorCode::bad_file, file_, 1, "frames", "no [frames.NAME] tables in the file");
+    }
+    std::map<std::string, const toml::table*> defs;
+    std::vector<std::string> names;
+    for (const auto& [key, node] : *frames) {
+      const std::string name(key.str());
+      const toml::table* t = node.as_table();
+      if (t == nullptr) fail(node, "frames." + name, "must be a table ([frames." + name + "])");
+      defs[name] = t;
+      names.push_back(name);
+    }
+    // Add parents before children; a parent that never resolves is unknown or part of a cycle.
+    FrameGraph graph;
+    std::set<std::string> added;
+    for (const std::string& name : names) add_with_parents(name, defs, graph, added, {});
+    return graph;
+  }
+
+ private:
+  [[noreturn]] void fail(const toml::node& node, const std::string& key, const std::string& problem,
+                         ErrorCode code = ErrorCode::bad_file) const {
+    throw FrameFileError(code, file_, node.source().begin.line, key, problem);
+  }
+
+  void add_with_parents(const std::string& name, const std::map<std::string, const toml::table*>& defs,
+                        FrameGraph& graph, std::set<std::string>& added, std::vector<std::string> chain) {
+    if (added.count(name) != 0) return;
+    const toml::table& t = *defs.at(name);
+    const std::string key = "frames." + name;
+    if (std::find(chain.begin(), chain.end(), name) != chain.end()) {
+      std::string loop;
+      for (auto it = std::find(chain.begin(), chain.end(), name); it != chain.end(); ++it) loop += *it + " -> ";
+      fail(t, key + ".parent", "cycle: " + loop + name, ErrorCode::cycle);
+    }
+    chain.push_back(name);
+    std::optional<std::string> parent;
+    if (const auto* p = t.get("parent")) {
+      if (!p->is_string()) fail(*p, key + ".parent", "must be a string (the parent frame's name)");
+      parent = p->value<std::string>();
+      if (defs.count(*parent) == 0) {
+        fail(*p, key + ".parent", "unknown frame '" + *parent + "'", ErrorCode::unknown_frame);
+      }
+      add_with_parents(*parent, defs, graph, added, chain);
+    }
+    try {
+      if (!parent) {
+        check_keys(t, key, {"parent"});
+        graph.add_root(name);
+      } else if (t.contains("samples") || t.contains("window")) {
+        check_keys(t, key, {"parent", "window", "samples"});
+        const toml::node* w = t.get("window");
+        const double window = w == nullptr ? 0.0 : number(*w, key + ".window");
+        if (w != nullptr && !(window > 0)) fail(*w, key + ".window", "must be a positive number of seconds");
+        graph.add_moving_frame(name, *parent, window);
+        const toml::array* samples = t.get("samples") != nullptr ? t.get("samples")->as_array() : nullptr;
+        if (samples == nullptr || samples->empty()) {
+          fail(t, key + ".samples", "a moving frame needs [[" + key + ".samples]] tables");
+        }
+        for (std::size_t i = 0; i < samples->size(); ++i) {
+          const std::string skey = key + ".samples[" + std::to_string(i) + "]";
+          const toml::table* st = (*samples)[i].as_table();
+          if (st == nullptr) fail((*samples)[i], skey, "must be a table");
+          check_keys(*st, skey, {"time"}, true);
+          const toml::node* time = st->get("time");
+          if (time == nullptr) fail(*st, skey + ".time", "missing");
+          const RigidTransform<double> pose = read_pose(*st, skey);
+          try {
+            graph.add_sample(name, number(*time, skey + ".time"), pose);
+          } catch (const FrameFileError&) {
+            throw;
+          } catch (const Error& e) {
+            fail(*st, skey, e.what(), e.code());
+          }
+        }
+      } else {
+        check_keys(t, key, {"parent"}, true);
+        graph.add_frame(name, *parent, read_pose(t, key));
+      }
+    } catch (const FrameFileError&) {
+      throw;
+    } catch (const Error& e) {
+      fail(t, key, e.what(), e.code());
+    }
+    added.insert(name);
+  }
+
+  /// Rejects keys other than `allowed` (and the pose keys when `pose`).
+  void check_keys(const toml::table& t, const std::string& key, std::set<std::string> allowed,
+                  bool pose = false) const {
+    if (pose) {
+      for (const char* k : {"axis", "angle_deg", "angle_rad", "quat", "matrix", "euler", "origin_in_parent"}) {
+        allowed.insert(k);
+      }
+    }
+    for (const auto& [k, node] : t) {
+      if (allowed.count(std::string(k.str())) == 0) {
+        std::string list;
+        for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(node, key + "." + std::string(k.str()), "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  double number(const toml::node& node, const std::string& key) const {
+    const std::optional<double> v = node.value<double>();  // integers convert too
+    if (!v || !(node.is_number())) fail(node, key, "must be a number");
+    if (!std::isfinite(*v)) fail(node, key, "must be finite", ErrorCode::non_finite);
+    return *v;
+  }
+
+  std::vector<double> numbers(const toml::node& node, const std::string& key, std::size_t count) const {
+    const toml::array* a = node.as_array();
+    if (a == nullptr) fail(node, key, "must be an array of " + std::to_string(count) + " numbers");
+    if (a->size() != count) {
+      fail(node, key, "must have " + std::to_string(count) + " numbers, has " + std::to_string(a->size()));
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i < count; ++i) out.push_back(number((*a)[i], key + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+  /// The pose (parent_from_frame) described by a frame's or a sample's keys.
+  RigidTransform<double> read_pose(const toml::table& t, const std::string& key) const {
+    const double pi = 3.141592653589793;
+    int forms = 0;
+    Quaternion<double> q_parent_frame;  // ^parent_frame q
+    const toml::node* where = &t;
+    std::string what = key;
+    try {
+      if (const toml::node* axis = t.get("axis")) {
+        ++forms;
+        where = axis;
+        what = key + ".axis";
+        const std::vector<double> a = numbers(*axis, what, 3);
+        const toml::node* deg = t.get("angle_deg");
+        const toml::node* rad = t.get("angle_rad");
+        if ((deg == nullptr) == (rad == nullptr)) fail(*axis, key, "axis needs exactly one of angle_deg or angle_rad");
+        const double angle =
+            deg != nullptr ? number(*deg, key + ".angle_deg") * (pi / 180) : number(*rad, key + ".angle_rad");
+        q_parent_frame = quaternion_from_axis_angle(Vector3<double>(a[0], a[1], a[2]), angle);
+      } else if (t.contains("angle_deg") || t.contains("angle_rad")) {
+        const toml::node* n = t.get("angle_deg") != nullptr ? t.get("angle_deg") : t.get("angle_rad");
+        fail(*n, key, "an angle needs an axis");
+      }
+      if (const toml::node* quat = t.get("quat")) {
+        ++forms;
+        where = quat;
+        what = key + ".quat";
+        const std::vector<double> c = numbers(*quat, what, 4);
+        const Quaternion<double> q(c[0], c[1], c[2], c[3]);
+        check_unit_quaternion(q);
+        q_parent_frame = q.normalized();
+      }
+      if (const toml::node* matrix = t.get("matrix")) {
+        ++forms;
+        where = matrix;
+        what = key + ".matrix";
+        const toml::array* rows = matrix->as_array();
+        if (rows == nullptr || rows->size() != 3) fail(*matrix, what, "must be 3 rows of 3 numbers");
+        Matrix3<double> m;
+        for (std::size_t r = 0; r < 3; ++r) {
+          const std::vector<double> row = numbers((*rows)[r], what + "[" + std::to_string(r) + "]", 3);
+          for (std::size_t c = 0; c < 3; ++c) m(static_cast<int>(r), static_cast<int>(c)) = row[c];
+        }
+        q_parent_frame = quaternion_from_matrix(m);
+      }
+      if (const toml::node* euler = t.get("euler")) {
+        ++forms;
+        where = euler;
+        what = key + ".euler";
+        q_parent_frame = read_euler(*euler, what, pi);
+      }
+    } catch (const FrameFileError&) {
+      throw;
+    } catch (const Error& e) {
+      fail(*where, what, e.what(), e.code());
+    }
+    if (forms > 1) fail(t, key, "give one rotation (axis/angle, quat, matrix or euler), not " + std::to_string(forms));
+    Vector3<double> origin = Vector3<double>::Zero();
+    if (const toml::node* o = t.get("origin_in_parent")) {
+      const std::vector<double> v = numbers(*o, key + ".origin_in_parent", 3);
+      origin = Vector3<double>(v[0], v[1], v[2]);
+    }
+    // The pose of the frame in its parent: rotation ^frame_parent q = (^parent_frame q)*.
+    return {q_parent_frame.conjugate(), origin};
+  }
+
+  Quaternion<double> read_euler(const toml::node& node, const std::string& key, double pi) const {
+    const toml::table* e = node.as_table();
+    if (e == nullptr) fail(node, key, "must be a table { seq = \"zyx\", kind = \"intrinsic\", angles_deg = [..] }");
+    check_keys(*e, key, {"seq", "kind", "angles_deg", "angles_rad"});
+    const toml::node* seq = e->get("seq");
+    const toml::node* kind = e->get("kind");
+    if (seq == nullptr || !seq->is_string()) fail(node, key + ".seq", "missing: one of the 12 sequences, e.g. \"zyx\"");
+    if (kind == nullptr || !kind->is_string()) fail(node, key + ".kind", "missing: \"intrinsic\" or \"extrinsic\"");
+    const std::string k = kind->value<std::string>().value_or("");
+    if (k != "intrinsic" && k != "extrinsic")
+      fail(*kind, key + ".kind", "must be \"intrinsic\" or \"extrinsic\", not \"" + k + "\"");
+    EulerSequence sequence = EulerSequence::zyx();
+    try {
+      sequence = EulerSequence::parse(seq->value<std::string>().value_or(""));
+    } catch (const Error& err) {
+      fail(*seq, key + ".seq", err.what(), err.code());
+    }
+    const toml::node* deg = e->get("angles_deg");
+    const toml::node* rad = e->get("angles_rad");
+    if ((deg == nullptr) == (rad == nullptr)) fail(node, key, "needs exactly one of angles_deg or angles_rad");
+    const std::vector<double> a =
+        numbers(deg != nullptr ? *deg : *rad, key + (deg != nullptr ? ".angles_deg" : ".angles_rad"), 3);
+    const double scale = deg != nullptr ? pi / 180 : 1.0;
+    return quaternion_from_euler(Vector3<double>(a[0] * scale, a[1] * scale, a[2] * scale), sequence,
+                                 k == "intrinsic" ? EulerFrame::intrinsic : EulerFrame::extrinsic);
+  }
+
+  std::string file_;
+};
+
+}  // namespace detail
+
+/// Parses frames-file text; `file_name` appears in error messages. Throws FrameFileError.
+inline FrameGraph parse_frames(std::string_view text, const std::string& file_name = "<frames>") {
+  return detail::FramesFileReader(file_name).read(text);
+}
+
+/// Reads and parses a frames file. Throws FrameFileError (unreadable file: line 0).
+inline FrameGraph load_frames_file(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) throw FrameFileError(ErrorCode::bad_file, path, 0, "", "cannot open the file");
+  std::string text;
+  char buffer[1 << 14];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) {
+    text.append(buffer, n);
+    if (text.size() > (std::size_t(64) << 20)) {
+      std::fclose(f);
+      throw FrameFileError(ErrorCode::bad_file, path, 0, "", "file larger than 64 MiB");
+    }
+  }
+  const bool failed = std::ferror(f) != 0;
+  std::fclose(f);
+  if (failed) throw FrameFileError(ErrorCode::bad_file, path, 0, "", "read error");
+  return parse_frames(text, path);
+}
+
+}  // namespace quatframe

@@ -1,0 +1,163 @@
+// The runtime frame graph: the seed's frames, chains with origins, errors, moving frames.
+// References: the seed's numbers (READING.md) and hand-computed poses.
+#include <cmath>
+#include <limits>
+
+#include "test_helpers.hpp"
+
+namespace {
+
+using quatframe::ErrorCode;
+using quatframe::FrameGraph;
+using Q = quatframe::Quaternion<double>;
+using V = quatframe::Vector3<double>;
+using RT = quatframe::RigidTransform<double>;
+constexpr double eps = std::numeric_limits<double>::epsilon();
+const double pi = std::acos(-1.0);
+const double h = std::sqrt(0.5);
+
+/// The pose of a frame that is its parent turned by angle about axis (in the parent), origin o.
+RT turned(const V& axis, double angle, const V& origin = V::Zero()) {
+  return {quatframe::quaternion_from_axis_angle(axis, angle).conjugate(), origin};
+}
+
+FrameGraph seed() {
+  FrameGraph g;
+  g.add_root("A");
+  g.add_frame("B", "A", turned(V(0, 0, 1), pi / 2));
+  g.add_frame("C", "A", turned(V(0, 1, 0), pi / 2));
+  return g;
+}
+
+template <typename F>
+ErrorCode code_of(F&& f) {
+  try {
+    f();
+  } catch (const quatframe::Error& e) {
+    return e.code();
+  }
+  ADD_FAILURE() << "did not throw";
+  return ErrorCode::bad_file;
+}
+
+TEST(FrameGraph, EveryPairOfTheSeedsFrames) {
+  const FrameGraph g = seed();
+  // lookup(to, from).rotation is ^from_to q.
+  EXPECT_TRUE(qf_test::same_rotation(g.lookup("B", "A").rotation, Q(h, 0, 0, -h), 4 * eps));
+  EXPECT_TRUE(qf_test::same_rotation(g.lookup("C", "A").rotation, Q(h, 0, -h, 0), 4 * eps));
+  EXPECT_TRUE(qf_test::same_rotation(g.lookup("C", "B").rotation, Q(0.5, -0.5, -0.5, 0.5), 4 * eps));
+  EXPECT_TRUE(qf_test::same_rotation(g.lookup("A", "B").rotation, Q(h, 0, 0, h), 4 * eps));
+  EXPECT_TRUE(qf_test::same_rotation(g.lookup("A", "C").rotation, Q(h, 0, h, 0), 4 * eps));
+  EXPECT_TRUE(qf_test::same_rotation(g.lookup("B", "C").rotation, Q(0.5, 0.5, 0.5, -0.5), 4 * eps));
+  EXPECT_TRUE(qf_test::same_rotation(g.lookup("A", "A").rotation, Q(), 0));
+  // A's x in B is −y of B; in C it is z of C; B's x in C is y of C (② and ④).
+  EXPECT_TRUE(qf_test::near_mat(g.lookup("B", "A").apply_to_direction(V(1, 0, 0)), V(0, -1, 0), 4 * eps));
+  EXPECT_TRUE(qf_test::near_mat(g.lookup("C", "A").apply_to_direction(V(1, 0, 0)), V(0, 0, 1), 4 * eps));
+  EXPECT_TRUE(qf_test::near_mat(g.lookup("C", "B").apply_to_direction(V(1, 0, 0)), V(0, 1, 0), 4 * eps));
+  Eigen::Matrix3d M_BC;
+  M_BC << 0, 0, -1, 1, 0, 0, 0, -1, 0;
+  EXPECT_TRUE(qf_test::near_mat(quatframe::matrix_from_quaternion(g.lookup("C", "B").rotation), M_BC, 4 * eps));
+  // ⑥ with C as the global frame: axis (−1, 0, 0) in C, (0, 0, 1) in A, 90°.
+  const auto rel = quatframe::relative_rotation(g.lookup("C", "A").rotation, g.lookup("C", "B").rotation);
+  EXPECT_NEAR(rel.angle, pi / 2, 4 * eps);
+  EXPECT_TRUE(qf_test::near_mat(rel.axis_in_global, V(-1, 0, 0), 4 * eps));
+  EXPECT_TRUE(qf_test::near_mat(rel.axis_in_first, V(0, 0, 1), 4 * eps));
+}
+
+TEST(FrameGraph, ChainsWithOrigins) {
+  // world → base (origin (1, 2, 0), turned 90° about z) → camera (origin (0, 0, 1) in base, no turn)
+  FrameGraph g;
+  g.add_root("world");
+  g.add_frame("base", "world", turned(V(0, 0, 1), pi / 2, V(1, 2, 0)));
+  g.add_frame("camera", "base", turned(V(1, 0, 0), 0.0, V(0, 0, 1)));
+  g.add_frame("wheel", "base", turned(V(0, 0, 1), 0.0, V(0.5, 0, 0)));
+  // camera's origin in world: (1, 2, 1); a point 1 m along camera x = base x = world y: (1, 3, 1)
+  EXPECT_TRUE(qf_test::near_mat(g.lookup("world", "camera").apply_to_point(V(0, 0, 0)), V(1, 2, 1), 8 * eps));
+  EXPECT_TRUE(qf_test::near_mat(g.lookup("world", "camera").apply_to_point(V(1, 0, 0)), V(1, 3, 1), 8 * eps));
+  EXPECT_TRUE(qf_test::near_mat(g.lookup("world", "camera").apply_to_direction(V(1, 0, 0)), V(0, 1, 0), 8 * eps));
+  // sibling to sibling through base: wheel's origin seen from camera is (0.5, 0, −1)
+  EXPECT_TRUE(qf_test::near_mat(g.lookup("camera", "wheel").apply_to_point(V(0, 0, 0)), V(0.5, 0, -1), 8 * eps));
+  EXPECT_TRUE(qf_test::near_mat(g.lookup("camera", "world").apply_to_point(V(1, 3, 1)), V(1, 0, 0), 8 * eps));
+  const auto list = g.frames();
+  ASSERT_EQ(list.size(), 4u);
+  EXPECT_EQ(list[0].name, "world");
+  EXPECT_EQ(list[1].name, "base");
+  EXPECT_EQ(list[1].depth, 1);
+  EXPECT_EQ(list[2].name, "camera");
+  EXPECT_EQ(list[2].parent, "base");
+  EXPECT_EQ(list[3].name, "wheel");
+}
+
+TEST(FrameGraph, ErrorsLeaveTheGraphUnchanged) {
+  FrameGraph g = seed();
+  const auto before = g.frames().size();
+  EXPECT_EQ(code_of([&] { g.add_frame("B", "A", RT::identity()); }), ErrorCode::duplicate_frame);
+  EXPECT_EQ(code_of([&] { g.add_root("A"); }), ErrorCode::duplicate_frame);
+  EXPECT_EQ(code_of([&] { g.add_frame("D", "Z", RT::identity()); }), ErrorCode::unknown_frame);
+  EXPECT_EQ(code_of([&] { g.add_frame("D", "D", RT::identity()); }), ErrorCode::cycle);
+  EXPECT_EQ(code_of([&] { g.add_frame("D", "A", RT{Q(2, 0, 0, 0), V::Zero()}); }), ErrorCode::not_unit);
+  EXPECT_EQ(code_of([&] { g.add_frame("D", "A", RT{Q(), V(0, std::nan(""), 0)}); }), ErrorCode::non_finite);
+  EXPECT_EQ(code_of([&] { g.add_frame("", "A", RT::identity()); }), ErrorCode::unknown_frame);
+  EXPECT_EQ(g.frames().size(), before);
+  EXPECT_FALSE(g.contains("D"));
+  g.add_root("R");
+  g.add_frame("S", "R", RT::identity());
+  try {
+    (void)g.lookup("S", "B");
+    FAIL();
+  } catch (const quatframe::Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::disconnected);
+    EXPECT_STREQ(e.what(), "frames 'B' and 'S' are in separate trees (roots 'A' and 'R')");
+  }
+  EXPECT_EQ(code_of([&] { (void)g.lookup("A", "nowhere"); }), ErrorCode::unknown_frame);
+}
+
+TEST(FrameGraph, MovingFrameInterpolatesAndRefusesToExtrapolate) {
+  FrameGraph g;
+  g.add_root("world");
+  g.add_moving_frame("robot", "world", 100.0);
+  g.add_frame("sensor", "robot", turned(V(1, 0, 0), 0.0, V(0, 1, 0)));
+  g.add_sample("robot", 2.0, turned(V(0, 0, 1), pi / 2, V(2, 0, 0)));  // out of order on purpose
+  g.add_sample("robot", 0.0, turned(V(0, 0, 1), 0.0, V(0, 0, 0)));
+  // at t = 1: turned 45° about z, origin (1, 0, 0)
+  const RT mid = g.lookup("world", "robot", 1.0);
+  EXPECT_TRUE(qf_test::same_rotation(mid.rotation, Q(std::cos(pi / 8), 0, 0, std::sin(pi / 8)), 4 * eps));
+  EXPECT_TRUE(qf_test::near_mat(mid.translation, V(1, 0, 0), 4 * eps));
+  // at t = 0.5 the sensor (1 m along robot y) is at (0.5, 0, 0) + R(22.5°)·(0, 1, 0)
+  const V sensor = g.lookup("world", "sensor", 0.5).apply_to_point(V::Zero());
+  EXPECT_TRUE(qf_test::near_mat(sensor, V(0.5 - std::sin(pi / 8), std::cos(pi / 8), 0), 8 * eps));
+  // exactly at a sample
+  EXPECT_TRUE(qf_test::near_mat(g.lookup("world", "robot", 2.0).translation, V(2, 0, 0), 0));
+  try {
+    (void)g.lookup("world", "sensor", 2.5);
+    FAIL();
+  } catch (const quatframe::Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::out_of_range);
+    EXPECT_STREQ(e.what(), "time 2.5 is outside the data of frame 'robot': [0, 2]");
+  }
+  EXPECT_EQ(code_of([&] { (void)g.lookup("world", "robot", -0.1); }), ErrorCode::out_of_range);
+  EXPECT_EQ(code_of([&] { (void)g.lookup("world", "robot"); }), ErrorCode::needs_time);
+  // asked to, it extrapolates: t = 3 is 135°, origin (3, 0, 0)
+  const RT ex = g.lookup("world", "robot", 3.0, quatframe::Extrapolation::allow);
+  EXPECT_TRUE(qf_test::same_rotation(ex.rotation, Q(std::cos(3 * pi / 8), 0, 0, std::sin(3 * pi / 8)), 8 * eps));
+  EXPECT_TRUE(qf_test::near_mat(ex.translation, V(3, 0, 0), 8 * eps));
+  EXPECT_EQ(code_of([&] { g.add_sample("sensor", 1.0, RT::identity()); }), ErrorCode::needs_time);
+  EXPECT_EQ(code_of([&] { g.add_sample("robot", std::nan(""), RT::identity()); }), ErrorCode::non_finite);
+  // static frames answer at any time
+  EXPECT_TRUE(qf_test::near_mat(g.lookup("robot", "sensor", 123.0).translation, V(0, 1, 0), 0));
+}
+
+TEST(FrameGraph, WindowBoundsMemory) {
+  FrameGraph g;
+  g.add_root("world");
+  g.add_moving_frame("robot", "world", 5.0);
+  for (int i = 0; i <= 1000; ++i) g.add_sample("robot", 0.1 * i, turned(V(0, 0, 1), 0.001 * i, V(0.1 * i, 0, 0)));
+  EXPECT_LE(g.sample_count("robot"), 52u);
+  const auto [first, last] = g.time_range("robot");
+  EXPECT_NEAR(last, 100.0, 1e-9);
+  EXPECT_GE(first, 95.0 - 1e-9);
+  EXPECT_EQ(code_of([&] { (void)g.lookup("world", "robot", 50.0); }), ErrorCode::out_of_range);
+  EXPECT_NEAR(g.lookup("world", "robot", 97.05).translation.x(), 97.05, 1e-12);
+}
+
+}  // namespace
