@@ -54,11 +54,12 @@ class FrameFileError : public Error {
 
 namespace detail {
 
+template <typename T>
 class FramesFileReader {
  public:
   explicit FramesFileReader(std::string file) : file_(std::move(file)) {}
 
-  FrameGraph read(std::string_view text) {
+  BasicFrameGraph<T> read(std::string_view text) {
     toml::table root;
     try {
       root = toml::parse(text, file_);
@@ -83,7 +84,7 @@ class FramesFileReader {
       names.push_back(name);
     }
     // Add parents before children; a parent that never resolves is unknown or part of a cycle.
-    FrameGraph graph;
+    BasicFrameGraph<T> graph;
     std::set<std::string> added;
     for (const std::string& name : names) add_with_parents(name, defs, graph, added, {});
     return graph;
@@ -96,7 +97,7 @@ class FramesFileReader {
   }
 
   void add_with_parents(const std::string& name, const std::map<std::string, const toml::table*>& defs,
-                        FrameGraph& graph, std::set<std::string>& added, std::vector<std::string> chain) {
+                        BasicFrameGraph<T>& graph, std::set<std::string>& added, std::vector<std::string> chain) {
     if (added.count(name) != 0) return;
     const toml::table& t = *defs.at(name);
     const std::string key = "frames." + name;
@@ -122,8 +123,8 @@ class FramesFileReader {
       } else if (t.contains("samples") || t.contains("window")) {
         check_keys(t, key, {"parent", "window", "samples"});
         const toml::node* w = t.get("window");
-        const double window = w == nullptr ? 0.0 : number(*w, key + ".window");
-        if (w != nullptr && !(window > 0)) fail(*w, key + ".window", "must be a positive number of seconds");
+        const T window = w == nullptr ? T(0) : number(*w, key + ".window");
+        if (w != nullptr && !(window > T(0))) fail(*w, key + ".window", "must be a positive number of seconds");
         graph.add_moving_frame(name, *parent, window);
         const toml::array* samples = t.get("samples") != nullptr ? t.get("samples")->as_array() : nullptr;
         if (samples == nullptr || samples->empty()) {
@@ -136,7 +137,7 @@ class FramesFileReader {
           check_keys(*st, skey, {"time"}, true);
           const toml::node* time = st->get("time");
           if (time == nullptr) fail(*st, skey + ".time", "missing");
-          const RigidTransform<double> pose = read_pose(*st, skey);
+          const RigidTransform<T> pose = read_pose(*st, skey);
           try {
             graph.add_sample(name, number(*time, skey + ".time"), pose);
           } catch (const FrameFileError&) {
@@ -174,29 +175,31 @@ class FramesFileReader {
     }
   }
 
-  double number(const toml::node& node, const std::string& key) const {
-    const std::optional<double> v = node.value<double>();  // integers convert too
-    if (!v || !(node.is_number())) fail(node, key, "must be a number");
+  /// A number, as T. Integers are taken exactly; floats as toml++ parsed them (to double).
+  T number(const toml::node& node, const std::string& key) const {
+    if (const auto i = node.as_integer()) return T(i->get());
+    const std::optional<double> v = node.value<double>();
+    if (!v || !node.is_number()) fail(node, key, "must be a number");
     if (!std::isfinite(*v)) fail(node, key, "must be finite", ErrorCode::non_finite);
-    return *v;
+    return T(*v);
   }
 
-  std::vector<double> numbers(const toml::node& node, const std::string& key, std::size_t count) const {
+  std::vector<T> numbers(const toml::node& node, const std::string& key, std::size_t count) const {
     const toml::array* a = node.as_array();
     if (a == nullptr) fail(node, key, "must be an array of " + std::to_string(count) + " numbers");
     if (a->size() != count) {
       fail(node, key, "must have " + std::to_string(count) + " numbers, has " + std::to_string(a->size()));
     }
-    std::vector<double> out;
+    std::vector<T> out;
     for (std::size_t i = 0; i < count; ++i) out.push_back(number((*a)[i], key + "[" + std::to_string(i) + "]"));
     return out;
   }
 
   /// The pose (parent_from_frame) described by a frame's or a sample's keys.
-  RigidTransform<double> read_pose(const toml::table& t, const std::string& key) const {
-    const double pi = 3.141592653589793;
+  RigidTransform<T> read_pose(const toml::table& t, const std::string& key) const {
+    const T pi = T(EIGEN_PI);
     int forms = 0;
-    Quaternion<double> q_parent_frame;  // ^parent_frame q
+    Quaternion<T> q_parent_frame;  // ^parent_frame q
     const toml::node* where = &t;
     std::string what = key;
     try {
@@ -204,13 +207,13 @@ class FramesFileReader {
         ++forms;
         where = axis;
         what = key + ".axis";
-        const std::vector<double> a = numbers(*axis, what, 3);
+        const std::vector<T> a = numbers(*axis, what, 3);
         const toml::node* deg = t.get("angle_deg");
         const toml::node* rad = t.get("angle_rad");
         if ((deg == nullptr) == (rad == nullptr)) fail(*axis, key, "axis needs exactly one of angle_deg or angle_rad");
-        const double angle =
-            deg != nullptr ? number(*deg, key + ".angle_deg") * (pi / 180) : number(*rad, key + ".angle_rad");
-        q_parent_frame = quaternion_from_axis_angle(Vector3<double>(a[0], a[1], a[2]), angle);
+        const T angle =
+            deg != nullptr ? number(*deg, key + ".angle_deg") * (pi / T(180)) : number(*rad, key + ".angle_rad");
+        q_parent_frame = quaternion_from_axis_angle(Vector3<T>(a[0], a[1], a[2]), angle);
       } else if (t.contains("angle_deg") || t.contains("angle_rad")) {
         const toml::node* n = t.get("angle_deg") != nullptr ? t.get("angle_deg") : t.get("angle_rad");
         fail(*n, key, "an angle needs an axis");
@@ -219,8 +222,8 @@ class FramesFileReader {
         ++forms;
         where = quat;
         what = key + ".quat";
-        const std::vector<double> c = numbers(*quat, what, 4);
-        const Quaternion<double> q(c[0], c[1], c[2], c[3]);
+        const std::vector<T> c = numbers(*quat, what, 4);
+        const Quaternion<T> q(c[0], c[1], c[2], c[3]);
         check_unit_quaternion(q);
         q_parent_frame = q.normalized();
       }
@@ -230,9 +233,9 @@ class FramesFileReader {
         what = key + ".matrix";
         const toml::array* rows = matrix->as_array();
         if (rows == nullptr || rows->size() != 3) fail(*matrix, what, "must be 3 rows of 3 numbers");
-        Matrix3<double> m;
+        Matrix3<T> m;
         for (std::size_t r = 0; r < 3; ++r) {
-          const std::vector<double> row = numbers((*rows)[r], what + "[" + std::to_string(r) + "]", 3);
+          const std::vector<T> row = numbers((*rows)[r], what + "[" + std::to_string(r) + "]", 3);
           for (std::size_t c = 0; c < 3; ++c) m(static_cast<int>(r), static_cast<int>(c)) = row[c];
         }
         q_parent_frame = quaternion_from_matrix(m);
@@ -249,16 +252,16 @@ class FramesFileReader {
       fail(*where, what, e.what(), e.code());
     }
     if (forms > 1) fail(t, key, "give one rotation (axis/angle, quat, matrix or euler), not " + std::to_string(forms));
-    Vector3<double> origin = Vector3<double>::Zero();
+    Vector3<T> origin = Vector3<T>::Zero();
     if (const toml::node* o = t.get("origin_in_parent")) {
-      const std::vector<double> v = numbers(*o, key + ".origin_in_parent", 3);
-      origin = Vector3<double>(v[0], v[1], v[2]);
+      const std::vector<T> v = numbers(*o, key + ".origin_in_parent", 3);
+      origin = Vector3<T>(v[0], v[1], v[2]);
     }
     // The pose of the frame in its parent: rotation ^frame_parent q = (^parent_frame q)*.
     return {q_parent_frame.conjugate(), origin};
   }
 
-  Quaternion<double> read_euler(const toml::node& node, const std::string& key, double pi) const {
+  Quaternion<T> read_euler(const toml::node& node, const std::string& key, const T& pi) const {
     const toml::table* e = node.as_table();
     if (e == nullptr) fail(node, key, "must be a table { seq = \"zyx\", kind = \"intrinsic\", angles_deg = [..] }");
     check_keys(*e, key, {"seq", "kind", "angles_deg", "angles_rad"});
@@ -278,10 +281,10 @@ class FramesFileReader {
     const toml::node* deg = e->get("angles_deg");
     const toml::node* rad = e->get("angles_rad");
     if ((deg == nullptr) == (rad == nullptr)) fail(node, key, "needs exactly one of angles_deg or angles_rad");
-    const std::vector<double> a =
+    const std::vector<T> a =
         numbers(deg != nullptr ? *deg : *rad, key + (deg != nullptr ? ".angles_deg" : ".angles_rad"), 3);
-    const double scale = deg != nullptr ? pi / 180 : 1.0;
-    return quaternion_from_euler(Vector3<double>(a[0] * scale, a[1] * scale, a[2] * scale), sequence,
+    const T scale = deg != nullptr ? pi / T(180) : T(1);
+    return quaternion_from_euler(Vector3<T>(a[0] * scale, a[1] * scale, a[2] * scale), sequence,
                                  k == "intrinsic" ? EulerFrame::intrinsic : EulerFrame::extrinsic);
   }
 
@@ -290,13 +293,16 @@ class FramesFileReader {
 
 }  // namespace detail
 
-/// Parses frames-file text; `file_name` appears in error messages. Throws FrameFileError.
-inline FrameGraph parse_frames(std::string_view text, const std::string& file_name = "<frames>") {
-  return detail::FramesFileReader(file_name).read(text);
+/// Parses frames-file text into a graph of scalar T (double unless asked); `file_name` appears
+/// in error messages. Throws FrameFileError.
+template <typename T = double>
+BasicFrameGraph<T> parse_frames(std::string_view text, const std::string& file_name = "<frames>") {
+  return detail::FramesFileReader<T>(file_name).read(text);
 }
 
 /// Reads and parses a frames file. Throws FrameFileError (unreadable file: line 0).
-inline FrameGraph load_frames_file(const std::string& path) {
+template <typename T = double>
+BasicFrameGraph<T> load_frames_file(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) throw FrameFileError(ErrorCode::bad_file, path, 0, "", "cannot open the file");
   std::string text;
@@ -312,7 +318,7 @@ inline FrameGraph load_frames_file(const std::string& path) {
   const bool failed = std::ferror(f) != 0;
   std::fclose(f);
   if (failed) throw FrameFileError(ErrorCode::bad_file, path, 0, "", "read error");
-  return parse_frames(text, path);
+  return parse_frames<T>(text, path);
 }
 
 }  // namespace quatframe

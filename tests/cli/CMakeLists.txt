@@ -127,3 +127,48 @@ cli_test(active_json RC 0 OUT "^\\{\"active\":true,\"order\":\"wxyz\",\"quat\":\
 cli_test(jpl RC 0 OUT "^0 0 0.7071067811865476 0.7071067811865476\n$" ARGS convert --from axis-angle --degrees --to quat --jpl 0 0 1 90)
 cli_test(jpl_excludes_active RC nonzero ERR "^quatframe: --(jpl excludes --active|active excludes --jpl)" ARGS convert --from quat --to quat --jpl --active 1 0 0 0)
 cli_test(active_needs_quat RC nonzero ERR "apply only to quat" ARGS convert --from matrix --to euler --active --seq zyx --intrinsic 1 0 0 0 1 0 0 0 1)
+
+# quatframe frames: the seed's frames file, and a robot with origins and a moving base.
+set(SEED ${PROJECT_SOURCE_DIR}/examples/frames/seed.toml)
+set(ROBOT ${PROJECT_SOURCE_DIR}/examples/frames/robot.toml)
+cli_test(frames_tree RC 0 OUT "^A\n  B  \\(in A\\)\n  C  \\(in A\\)\n$" ARGS frames ${SEED})
+# (no unbalanced [ in a CMake argument: it would swallow the list separators after it)
+cli_test(frames_tree_json RC 0 OUT "^\\{\"frames\":.\\{\"moving\":false,\"name\":\"A\",\"parent\":null\\}," ARGS frames ${SEED} --json)
+cli_test(frames_vector_seed RC 0 OUT "^0 -1 0\n$" ARGS frames ${SEED} --from A --to B --vector 1 0 0)
+cli_test(frames_vector_a_in_c RC 0 OUT "^0 0 1\n$" ARGS frames ${SEED} --from A --to C --vector 1 0 0)
+cli_test(frames_vector_b_in_c RC 0 OUT "^0 1 0\n$" ARGS frames ${SEED} --from B --to C --vector 1 0 0)
+cli_test(frames_vector_json RC 0 OUT "^\\{\"vector\":\\[${N},-1.0,0.0\\]\\}\n$" ARGS frames ${SEED} --from A --to B --vector 1 0 0 --json)
+cli_test(frames_vectors_stdin RC 0 STDIN vectors.txt OUT "^0 -1 0\n# comment\n1 0 0\n0 0 1\n$" ARGS frames ${SEED} --from A --to B --vector)
+cli_test(frames_vectors_bad_line RC nonzero STDIN vectors_bad.txt OUT "^0 -1 0\n$"
+  ERR "^quatframe: line 2: value 3 'x' is not a number\n$" ARGS frames ${SEED} --from A --to B --vector)
+cli_test(frames_transform_seed RC 0
+  OUT "B from C: carries C coordinates to B.*quat \\(w x y z\\): 0.5 0.5 0.5 -0.5\n.*euler zyx intrinsic \\(degrees\\): 90 0 -90\n"
+  ARGS frames ${SEED} --from C --to B --degrees)
+cli_test(frames_transform_gimbal RC 0 OUT "euler zyx intrinsic \\(degrees\\): -90 90 0  # gimbal lock"
+  ARGS frames ${SEED} --from B --to C --degrees)
+cli_test(frames_transform_json RC 0 OUT "\"quat\":\\[0.5,-0.5,-0.5,0.5\\]" ARGS frames ${SEED} --from B --to C --json)
+cli_test(frames_relative_seed RC 0 OUT "^B is A turned by 90° about\n  -1 0 0 in C\n  0 0 1 in A\n$"
+  ARGS frames ${SEED} --relative A B --global C --degrees)
+cli_test(frames_relative_json RC 0 OUT "\"angle\":90.0,.*\"axis_in_from\":\\[0.0,0.0,1.0\\]"
+  ARGS frames ${SEED} --relative A B --global C --degrees --json)
+# Robot: at t = 10 the base has turned 90° and moved to (2, 0, 0); the camera sits at (0.2, 0, 0.5) on it.
+cli_test(frames_point_moving RC 0 OUT "^2 0.2 0.5\n$" ARGS frames ${ROBOT} --from camera --to world --point 0 0 0 --time 10)
+cli_test(frames_point_interpolated RC 0 OUT "^1.14142135623730[0-9]* 0.14142135623730[0-9]* 0.5\n$"
+  ARGS frames ${ROBOT} --from camera --to world --point 0 0 0 --time 5)
+cli_test(frames_direction_not_translated RC 0 OUT "^0 1 0\n$" ARGS frames ${ROBOT} --from imu --to world --vector 1 0 0 --time 10)
+cli_test(frames_point_static_path RC 0 OUT "^1.066025403784438[0-9]* 0 -0.1\n$"
+  ARGS frames ${ROBOT} --from camera --to imu --point 1 0 0)
+cli_test(frames_needs_time RC nonzero ERR "^quatframe: frame 'base' moves: the lookup needs a time\n$"
+  ARGS frames ${ROBOT} --from camera --to world)
+cli_test(frames_out_of_range RC nonzero ERR "^quatframe: time 11 is outside the data of frame 'base': \\[0, 10\\]\n$"
+  ARGS frames ${ROBOT} --from camera --to world --time 11)
+cli_test(frames_extrapolate RC 0 OUT "^2.1687131069919[0-9]* 0.1975376681190[0-9]* 0.5\n$"
+  ARGS frames ${ROBOT} --from camera --to world --time 11 --extrapolate --point 0 0 0)
+cli_test(frames_unknown_frame RC nonzero ERR "^quatframe: unknown frame 'Z' \\(known: A B C\\)\n$" ARGS frames ${SEED} --from A --to Z)
+cli_test(frames_bad_file RC nonzero ERR "bad_quat.toml:4: frames.B.quat: quaternion norm is 1.4142135623730951, not 1"
+  ARGS frames ${DATA}/bad_quat.toml)
+cli_test(frames_cycle RC nonzero ERR "cycle.toml:2: frames.B.parent: cycle: B -> C -> B\n$" ARGS frames ${DATA}/cycle.toml)
+cli_test(frames_missing_file RC nonzero ERR "^quatframe: /nonexistent.toml:0: cannot open the file\n$" ARGS frames /nonexistent.toml)
+cli_test(frames_vector_count RC nonzero ERR "--vector takes 3 numbers" ARGS frames ${SEED} --from A --to B --vector 1 0)
+cli_test(frames_vector_needs_from RC nonzero ERR "--vector and --point need --from and --to" ARGS frames ${SEED} --vector 1 0 0)
+cli_test(frames_relative_needs_global RC nonzero ERR "needs --global" ARGS frames ${SEED} --relative A B)

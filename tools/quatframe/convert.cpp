@@ -181,12 +181,6 @@ std::string write_rotation(const ConvertOptions& o, const Q& q_in) {
   throw InputError("unknown output format");
 }
 
-void write_all(std::FILE* out, const std::string& s) {
-  if (!s.empty() && std::fwrite(s.data(), 1, s.size(), out) != s.size()) {
-    throw InputError("cannot write the output");
-  }
-}
-
 }  // namespace
 
 Format parse_format(const std::string& name, const char* option) {
@@ -217,31 +211,7 @@ std::string convert_one(const ConvertOptions& options, const std::vector<Real>& 
 }
 
 void convert_stream(const ConvertOptions& options, std::istream& in, std::FILE* out) {
-  std::string line;
-  std::string buffer;
-  buffer.reserve(1 << 16);
-  std::size_t line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    try {
-      if (is_blank_or_comment(line)) {
-        buffer += line;
-      } else {
-        buffer += convert_one(options, parse_numbers(std::string_view(line)));
-      }
-    } catch (const std::exception& e) {
-      write_all(out, buffer);
-      std::fflush(out);
-      throw InputError(fmt::format("line {}: {}", line_number, e.what()));
-    }
-    buffer += '\n';
-    if (buffer.size() >= (1 << 16) - 512) {
-      write_all(out, buffer);
-      buffer.clear();
-    }
-  }
-  write_all(out, buffer);
-  std::fflush(out);
+  stream_lines(in, out, [&](std::string_view line) { return convert_one(options, parse_numbers(line)); });
 }
 
 }  // namespace quatframe::tool

@@ -1,4 +1,5 @@
 // quatframe: the command-line tool. Parse, call the library, print; errors are one line on stderr.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -11,6 +12,7 @@
 
 #include "convert.hpp"
 #include "example.hpp"
+#include "frames.hpp"
 
 namespace {
 
@@ -74,6 +76,38 @@ int main(int argc, char** argv) {
       "How far from unit norm / orthonormal an input may be (default 1e-6); inputs inside it are normalised");
   convert->add_option("values", values, "The numbers of one rotation (put -- before them if the first is negative)");
 
+  CLI::App* frames = app.add_subcommand(
+      "frames",
+      "Frames declared in a TOML file (see examples/frames/seed.toml): print the tree; with --from/--to the\n"
+      "transform to <- from (quaternion, matrix, Euler angles, origin); with --vector or --point, carry one\n"
+      "(or, given no numbers, one per line of standard input) from --from coordinates to --to coordinates;\n"
+      "with --relative A B --global G, the seed's ⑥: the turn from A to B, its axis in G and in A.");
+  FramesOptions fo;
+  std::string frames_seq = "zyx";
+  bool frames_intrinsic = false, frames_extrinsic = false;
+  std::vector<std::string> vector_numbers, point_numbers;
+  double frames_time = 0;
+  frames->add_option("file", fo.file, "The frames file (TOML)")->required();
+  frames->add_option("--from", fo.from, "Source frame: values are given in its coordinates");
+  frames->add_option("--to", fo.to, "Target frame: results are in its coordinates");
+  auto* vector_opt = frames->add_option("--vector", vector_numbers, "A direction X Y Z (rotated, not translated)")
+                         ->expected(0, 3)
+                         ->allow_extra_args(false);
+  auto* point_opt = frames->add_option("--point", point_numbers, "A point X Y Z (rotated and translated)")
+                        ->expected(0, 3)
+                        ->allow_extra_args(false);
+  vector_opt->excludes(point_opt);
+  frames->add_option("--relative", fo.relative, "Two frames A B: how B is turned from A")->expected(2);
+  frames->add_option("--global", fo.global, "The global frame for --relative");
+  auto* time_opt = frames->add_option("--time", frames_time, "Time (seconds) for moving frames");
+  frames->add_flag("--extrapolate", fo.extrapolate, "Allow times outside a moving frame's data");
+  frames->add_option("--seq", frames_seq, "Euler sequence for printing (default zyx)");
+  auto* fi = frames->add_flag("--intrinsic", frames_intrinsic, "Euler turns about the moving axes (default)");
+  auto* fe = frames->add_flag("--extrinsic", frames_extrinsic, "Euler turns about the fixed axes");
+  fi->excludes(fe);
+  frames->add_flag("--degrees", fo.degrees, "Angles in degrees");
+  frames->add_flag("--json", fo.json, "JSON output");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -90,6 +124,25 @@ int main(int argc, char** argv) {
     if (example->parsed()) {
       const std::string out = run_example(example_json);
       std::fwrite(out.data(), 1, out.size(), stdout);
+      return 0;
+    }
+    if (frames->parsed()) {
+      fo.vector = vector_opt->count() > 0;
+      fo.point = point_opt->count() > 0;
+      fo.numbers = fo.vector ? vector_numbers : point_numbers;
+      // CLI11 records a flag-like use of an option that takes 0..3 values as one empty value.
+      fo.numbers.erase(std::remove(fo.numbers.begin(), fo.numbers.end(), std::string()), fo.numbers.end());
+      if (fo.vector || fo.point) {
+        if (!fo.numbers.empty() && fo.numbers.size() != 3) {
+          throw InputError(fmt::format("{} takes 3 numbers (or none, to read standard input), got {}",
+                                       fo.vector ? "--vector" : "--point", fo.numbers.size()));
+        }
+      }
+      if (time_opt->count() > 0) fo.time = frames_time;
+      fo.sequence = quatframe::EulerSequence::parse(frames_seq);
+      fo.frame = frames_extrinsic ? quatframe::EulerFrame::extrinsic : quatframe::EulerFrame::intrinsic;
+      std::ios::sync_with_stdio(false);
+      run_frames(fo, std::cin, stdout);
       return 0;
     }
     ConvertOptions options;

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <istream>
 
 #include <fmt/format.h>
 
@@ -67,6 +68,37 @@ bool is_blank_or_comment(std::string_view line) {
     if (!is_separator(c)) return false;
   }
   return true;
+}
+
+void write_all(std::FILE* out, const std::string& s) {
+  if (!s.empty() && std::fwrite(s.data(), 1, s.size(), out) != s.size()) {
+    throw InputError("cannot write the output");
+  }
+}
+
+void stream_lines(std::istream& in, std::FILE* out, const std::function<std::string(std::string_view)>& convert_line) {
+  std::string line;
+  std::string buffer;
+  constexpr std::size_t flush_at = std::size_t(1) << 16;
+  buffer.reserve(flush_at + 1024);
+  std::size_t line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    try {
+      buffer += is_blank_or_comment(line) ? line : convert_line(line);
+    } catch (const std::exception& e) {
+      write_all(out, buffer);
+      std::fflush(out);
+      throw InputError("line " + std::to_string(line_number) + ": " + e.what());
+    }
+    buffer += '\n';
+    if (buffer.size() >= flush_at) {
+      write_all(out, buffer);
+      buffer.clear();
+    }
+  }
+  write_all(out, buffer);
+  std::fflush(out);
 }
 
 std::string number(Real v) {

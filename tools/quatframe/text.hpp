@@ -2,6 +2,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdio>
+#include <functional>
+#include <iosfwd>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -27,6 +30,15 @@ std::vector<Real> parse_numbers(const std::vector<std::string>& words);
 
 /// True for a line with nothing but white space or a comment.
 bool is_blank_or_comment(std::string_view line);
+
+/// Streams `in` to `out` line by line: blank and comment lines pass through unchanged, every other
+/// line becomes `convert_line(line)`; one output line per input line, in constant memory. On the
+/// first line that throws, everything before it is written and flushed, then InputError
+/// "line N: …" is thrown.
+void stream_lines(std::istream& in, std::FILE* out, const std::function<std::string(std::string_view)>& convert_line);
+
+/// Writes all of `s` to `out`; throws InputError when the output fails.
+void write_all(std::FILE* out, const std::string& s);
 
 /// Shortest text that reads back as the same double (v rounded to double; −0 printed as 0).
 std::string number(Real v);

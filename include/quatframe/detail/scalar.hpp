@@ -2,8 +2,7 @@
 #pragma once
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <charconv>
 #include <string>
 #include <type_traits>
 
@@ -41,15 +40,11 @@ bool is_finite(const T& x) {
   return std::isfinite(v);
 }
 
-/// The shortest %g text that reads back as the same double (v rounded to double).
+/// The shortest text that reads back as the same double (v rounded to double).
 inline std::string format_number(long double v) {
-  const double d = static_cast<double>(v);
-  char buf[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, d);
-    if (std::strtod(buf, nullptr) == d) break;
-  }
-  return buf;
+  char buf[64];
+  const auto result = std::to_chars(buf, buf + sizeof buf, static_cast<double>(v));
+  return std::string(buf, result.ptr);
 }
 
 template <typename T>
