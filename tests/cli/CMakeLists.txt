@@ -172,3 +172,11 @@ cli_test(frames_missing_file RC nonzero ERR "^quatframe: /nonexistent.toml:0: ca
 cli_test(frames_vector_count RC nonzero ERR "--vector takes 3 numbers" ARGS frames ${SEED} --from A --to B --vector 1 0)
 cli_test(frames_vector_needs_from RC nonzero ERR "--vector and --point need --from and --to" ARGS frames ${SEED} --vector 1 0 0)
 cli_test(frames_relative_needs_global RC nonzero ERR "needs --global" ARGS frames ${SEED} --relative A B)
+
+# --keep-going: a marker line per bad line keeps output aligned with input; exit 1 at the end.
+cli_test(keep_going RC 1 STDIN keep_going.txt
+  OUT "^0 0 0\n# error: line 2: value 2 'x' is not a number\n\n# error: line 4: quaternion is zero: \\(0, 0, 0, 0\\) is no rotation\n-3.141592653589793 0 0\n$"
+  ERR "quatframe: line 2: .*\nquatframe: line 4: .*\nquatframe: 2 bad lines\n$" ARGS convert --from quat --to rotvec --keep-going)
+cli_test(keep_going_json RC 1 STDIN keep_going.txt
+  OUT "^\\{\"rotvec\":.0.0,0.0,0.0.\\}\n\\{\"error\":\"line 2: value 2 'x' is not a number\"\\}\n\n\\{\"error\":\"line 4: "
+  ARGS convert --from quat --to rotvec --keep-going --json)

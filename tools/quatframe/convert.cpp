@@ -210,8 +210,10 @@ std::string convert_one(const ConvertOptions& options, const std::vector<Real>& 
   return write_rotation(options, read_rotation(options, values));
 }
 
-void convert_stream(const ConvertOptions& options, std::istream& in, std::FILE* out) {
-  stream_lines(in, out, [&](std::string_view line) { return convert_one(options, parse_numbers(line)); });
+std::size_t convert_stream(const ConvertOptions& options, std::istream& in, std::FILE* out) {
+  return stream_lines(
+      in, out, [&](std::string_view line) { return convert_one(options, parse_numbers(line)); },
+      StreamErrors{options.keep_going, options.json});
 }
 
 }  // namespace quatframe::tool

@@ -28,6 +28,7 @@ struct ConvertOptions {
   bool active = false;                    // quaternions are active: they turn A's axes onto B's (the conjugate)
   bool scalar_last = false;               // quaternions are written (x, y, z, w)
   bool json = false;                      // one JSON object per rotation
+  bool keep_going = false;                // streaming: mark a bad line and carry on
   Real tolerance = default_tolerance<Real>();
 };
 
@@ -39,8 +40,8 @@ void check_options(const ConvertOptions& options);
 std::string convert_one(const ConvertOptions& options, const std::vector<Real>& values);
 
 /// Streams `in` line by line to `out`: one output line per input line, blank and comment lines
-/// passed through. On the first bad line it flushes what was written and throws InputError
-/// "line N: …". Memory is constant in the number of lines.
-void convert_stream(const ConvertOptions& options, std::istream& in, std::FILE* out);
+/// passed through, memory constant in the number of lines. A bad line: see stream_lines
+/// (stop, or with keep_going mark it and go on). Returns the number of bad lines.
+std::size_t convert_stream(const ConvertOptions& options, std::istream& in, std::FILE* out);
 
 }  // namespace quatframe::tool

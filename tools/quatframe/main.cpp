@@ -71,6 +71,10 @@ int main(int argc, char** argv) {
                                      "the same numbers as --active --scalar-last");
   jpl_flag->excludes(active_flag)->excludes(scalar_last_flag);
   convert->add_flag("--json", json, "One JSON object per rotation");
+  bool keep_going = false;
+  convert->add_flag("--keep-going", keep_going,
+                    "Streaming: for a bad line write '# error: …' (with --json {\"error\": …}) in its place and go on; "
+                    "exit 1 at the end if any line was bad");
   convert->add_option(
       "--tolerance", tolerance,
       "How far from unit norm / orthonormal an input may be (default 1e-6); inputs inside it are normalised");
@@ -155,11 +159,16 @@ int main(int argc, char** argv) {
     options.active = active || jpl;
     options.scalar_last = scalar_last || jpl;
     options.json = json;
+    options.keep_going = keep_going;
     options.tolerance = tolerance;
     check_options(options);
     if (values.empty()) {
       std::ios::sync_with_stdio(false);
-      convert_stream(options, std::cin, stdout);
+      const std::size_t bad = convert_stream(options, std::cin, stdout);
+      if (bad > 0) {
+        std::fprintf(stderr, "quatframe: %zu bad line%s\n", bad, bad == 1 ? "" : "s");
+        return 1;
+      }
     } else {
       const std::string line = convert_one(options, parse_numbers(values)) + "\n";
       std::fwrite(line.data(), 1, line.size(), stdout);

@@ -5,6 +5,7 @@
 #include <istream>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 namespace quatframe::tool {
 namespace {
@@ -76,7 +77,9 @@ void write_all(std::FILE* out, const std::string& s) {
   }
 }
 
-void stream_lines(std::istream& in, std::FILE* out, const std::function<std::string(std::string_view)>& convert_line) {
+std::size_t stream_lines(std::istream& in, std::FILE* out,
+                         const std::function<std::string(std::string_view)>& convert_line, StreamErrors errors) {
+  std::size_t bad_lines = 0;
   std::string line;
   std::string buffer;
   constexpr std::size_t flush_at = std::size_t(1) << 16;
@@ -87,9 +90,15 @@ void stream_lines(std::istream& in, std::FILE* out, const std::function<std::str
     try {
       buffer += is_blank_or_comment(line) ? line : convert_line(line);
     } catch (const std::exception& e) {
-      write_all(out, buffer);
-      std::fflush(out);
-      throw InputError("line " + std::to_string(line_number) + ": " + e.what());
+      const std::string message = "line " + std::to_string(line_number) + ": " + e.what();
+      if (!errors.keep_going) {
+        write_all(out, buffer);
+        std::fflush(out);
+        throw InputError(message);
+      }
+      ++bad_lines;
+      buffer += errors.json ? nlohmann::json{{"error", message}}.dump() : "# error: " + message;
+      std::fprintf(stderr, "quatframe: %s\n", message.c_str());
     }
     buffer += '\n';
     if (buffer.size() >= flush_at) {
@@ -99,6 +108,7 @@ void stream_lines(std::istream& in, std::FILE* out, const std::function<std::str
   }
   write_all(out, buffer);
   std::fflush(out);
+  return bad_lines;
 }
 
 std::string number(Real v) {

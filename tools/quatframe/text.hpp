@@ -31,11 +31,20 @@ std::vector<Real> parse_numbers(const std::vector<std::string>& words);
 /// True for a line with nothing but white space or a comment.
 bool is_blank_or_comment(std::string_view line);
 
+/// How a stream treats a bad line.
+struct StreamErrors {
+  bool keep_going = false;  ///< write a marker line for it and carry on, instead of stopping
+  bool json = false;        ///< the marker is {"error": "..."} rather than "# error: ..."
+};
+
 /// Streams `in` to `out` line by line: blank and comment lines pass through unchanged, every other
-/// line becomes `convert_line(line)`; one output line per input line, in constant memory. On the
-/// first line that throws, everything before it is written and flushed, then InputError
-/// "line N: …" is thrown.
-void stream_lines(std::istream& in, std::FILE* out, const std::function<std::string(std::string_view)>& convert_line);
+/// line becomes `convert_line(line)`; one output line per input line, in constant memory. On a
+/// line that throws: without keep_going, everything before it is written and flushed, then
+/// InputError "line N: …" is thrown; with keep_going, its marker line is written in its place
+/// (so output lines stay aligned with input lines), the message goes to standard error, and the
+/// stream goes on. Returns the number of bad lines.
+std::size_t stream_lines(std::istream& in, std::FILE* out,
+                         const std::function<std::string(std::string_view)>& convert_line, StreamErrors errors = {});
 
 /// Writes all of `s` to `out`; throws InputError when the output fails.
 void write_all(std::FILE* out, const std::string& s);
