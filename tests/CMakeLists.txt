@@ -36,6 +36,7 @@ function(quatframe_static_test name source)
       -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/static/${source}
       "-DEXPECT_ERROR=${ARG_EXPECT_ERROR}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/static/check_compile.cmake)
+  set_tests_properties(static.${name} PROPERTIES LABELS static)
 endfunction()
 quatframe_static_test(frames_chain_compiles frame_chain.cpp)
 quatframe_static_test(mismatched_product_fails frame_chain.cpp
@@ -64,7 +65,7 @@ add_test(NAME install.consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
     -DCONSUMER_DIR=${PROJECT_SOURCE_DIR}/examples/consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
-set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 600 LABELS install)
 
 if(QUATFRAME_BUILD_TOOLS)
   add_subdirectory(cli)

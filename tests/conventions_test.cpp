@@ -124,6 +124,18 @@ TEST(Rodrigues, HandValues) {
   EXPECT_NEAR(g.x() / std::tan(t / 2), 1.0, 1e-8);
 }
 
+TEST(Rodrigues, GibbsOfANearHalfTurnThatOverflowsIsSingular) {
+  // Found by fuzzing: w subnormal, −v/w overflows; reported as singular, never Inf.
+  const Q q =
+      quatframe::quaternion_from_gibbs(V(-1.4259542991235878e+308, 3.38697961399643e-306, -1.4259542991235878e+308));
+  try {
+    const V g = quatframe::gibbs_from_quaternion(q);
+    EXPECT_TRUE(g.allFinite());
+  } catch (const quatframe::Error& e) {
+    EXPECT_EQ(e.code(), quatframe::ErrorCode::singular);
+  }
+}
+
 TEST(Rodrigues, ShadowSetsAndHugeInputs) {
   const V p(0.3, -0.4, 1.2);  // ‖p‖ > 1
   const V shadow = -p / p.squaredNorm();

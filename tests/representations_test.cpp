@@ -158,6 +158,34 @@ TEST(RotationVector, TinyAnglesAreExact) {
   EXPECT_EQ(quatframe::rotation_vector_from_quaternion(Q()), V(0, 0, 0));
 }
 
+TEST(RotationVector, HugeButFiniteIsARotation) {
+  // Found by tests/fuzz/fuzz_conversions: ‖r‖² overflowed to Inf and the result was NaN.
+  const V r(3.5e-323, 0, -3.105036189616867e+231);
+  const Q q = quatframe::quaternion_from_rotation_vector(r);
+  EXPECT_TRUE(q.wxyz().allFinite());
+  EXPECT_NEAR(q.norm(), 1.0, 4 * eps);
+  EXPECT_NEAR(std::abs(q.w()), std::abs(std::cos(3.105036189616867e+231 / 2)), 4 * eps);
+  EXPECT_EQ(q.x(), 0.0);  // the axis is −z (x underflows to 0 against 3e231)
+  EXPECT_EQ(q.y(), 0.0);
+}
+
+TEST(RotationVector, NormBeyondTheLargestDoubleIsRejected) {
+  try {
+    (void)quatframe::quaternion_from_rotation_vector(V(-1.6e308, -1.7e308, 0));
+    FAIL();
+  } catch (const quatframe::Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::non_finite);
+  }
+}
+
+TEST(AxisAngle, SubnormalVectorPartStillGivesAUnitAxis) {
+  // Found by fuzzing: ‖v‖ of subnormal components is itself imprecise; the axis must not be.
+  const Q q = Q(1, 0, 2.42764e-319, 1.186e-321).normalized();
+  const auto aa = quatframe::axis_angle_from_quaternion(q);
+  EXPECT_NEAR(aa.axis.norm(), 1.0, 2 * eps);
+  (void)quatframe::quaternion_from_axis_angle(aa.axis, aa.angle);  // passes the unit check
+}
+
 TEST(RotationVector, NearPi) {
   const V n = V(2, -3, 6) / 7;
   for (double t : {pi - 1e-7, pi}) {

@@ -34,8 +34,8 @@ RelativeRotation<T> relative_rotation(const Quaternion<T>& q_A_G, const Quaterni
     in_global = -in_global;
     in_first = -in_first;
   }
-  const T s_global = sqrt(in_global.vec().squaredNorm());
-  const T s_first = sqrt(in_first.vec().squaredNorm());
+  const T s_global = detail::safe_norm(in_global.vec());
+  const T s_first = detail::safe_norm(in_first.vec());
   RelativeRotation<T> out;
   if (s_global == T(0) || s_first == T(0)) {
     out.angle = T(0);
@@ -44,8 +44,8 @@ RelativeRotation<T> relative_rotation(const Quaternion<T>& q_A_G, const Quaterni
     return out;
   }
   out.angle = T(2) * atan2(s_global, in_global.w());
-  out.axis_in_global = in_global.vec() / s_global;
-  out.axis_in_first = in_first.vec() / s_first;
+  out.axis_in_global = detail::unit_direction(in_global.vec());
+  out.axis_in_first = detail::unit_direction(in_first.vec());
   return out;
 }
 

@@ -22,7 +22,7 @@ void check_unit_axis(const Vector3<T>& axis, const T& tol = default_tolerance<T>
   using std::abs;
   using std::sqrt;
   detail::require_finite("axis", axis.x(), axis.y(), axis.z());
-  const T n = sqrt(axis.squaredNorm());
+  const T n = detail::safe_norm(axis);
   if (n == T(0)) {
     throw Error(ErrorCode::zero_norm, "axis is (0, 0, 0): a rotation needs a direction");
   }
@@ -43,7 +43,7 @@ Quaternion<T> quaternion_from_axis_angle(const Vector3<T>& axis, const T& angle,
   using std::sqrt;
   check_unit_axis(axis, tol);
   detail::require_finite("angle", angle);
-  const Vector3<T> n = axis / sqrt(axis.squaredNorm());
+  const Vector3<T> n = detail::unit_direction(axis);
   const T half = angle / T(2);
   return Quaternion<T>(cos(half), (-sin(half)) * n);
 }
@@ -57,22 +57,31 @@ AxisAngle<T> axis_angle_from_quaternion(const Quaternion<T>& q_in) {
   using std::sqrt;
   const Quaternion<T> q = canonical(q_in);
   const Vector3<T> v = q.vec();
-  const T s = sqrt(v.squaredNorm());
+  const T s = detail::safe_norm(v);
   if (s == T(0)) {
     return {Vector3<T>(T(1), T(0), T(0)), T(0)};
   }
-  return {(-v) / s, T(2) * atan2(s, q.w())};
+  return {-detail::unit_direction(v), T(2) * atan2(s, q.w())};
 }
 
 /// ^A_B q for the rotation vector r = θ·n (n unit in A, θ radians, the meaning of ①):
-/// (cos θ/2, −sin(θ/2)/θ · r), exact for tiny θ (no division by θ when θ² ≤ √ε).
-/// Throws Error(non_finite) for NaN/Inf.
+/// (cos θ/2, −sin(θ/2)/θ · r), exact for tiny θ (no division by θ when θ² ≤ √ε) and finite for
+/// any r whose norm is finite (computed without overflow: a norm of 1e300 is a valid, if wound,
+/// angle). Throws Error(non_finite) for NaN/Inf, or a norm beyond the largest double.
 template <typename T>
 Quaternion<T> quaternion_from_rotation_vector(const Vector3<T>& r) {
   using std::cos;
+  using std::sin;
   using std::sqrt;
   detail::require_finite("rotation vector", r.x(), r.y(), r.z());
-  const T angle = sqrt(r.squaredNorm());
+  const T angle = detail::safe_norm(r);
+  if (!detail::is_finite(angle)) {
+    throw Error(ErrorCode::non_finite, "rotation vector's norm (the angle) overflows: it is beyond the largest double");
+  }
+  if (angle > T(1)) {
+    const T half = angle / T(2);
+    return Quaternion<T>(cos(half), (-sin(half) / angle) * r);
+  }
   const T half = angle / T(2);
   // sin(θ/2)/θ = sinc(θ/2)/2
   return Quaternion<T>(cos(half), (-detail::sinc(half) / T(2)) * r);
@@ -87,7 +96,7 @@ Vector3<T> rotation_vector_from_quaternion(const Quaternion<T>& q_in) {
   using std::sqrt;
   const Quaternion<T> q = canonical(q_in);
   const Vector3<T> v = q.vec();
-  const T s = sqrt(v.squaredNorm());
+  const T s = detail::safe_norm(v);
   if (s == T(0)) {
     return Vector3<T>::Zero();
   }

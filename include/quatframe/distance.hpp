@@ -16,7 +16,7 @@ T angular_distance(const Quaternion<T>& a, const Quaternion<T>& b) {
   using std::atan2;
   using std::sqrt;
   const Quaternion<T> d = a.conjugate() * b;
-  return T(2) * atan2(sqrt(d.vec().squaredNorm()), abs(d.w()));
+  return T(2) * atan2(detail::safe_norm(d.vec()), abs(d.w()));
 }
 
 /// True when a and b are the same rotation within `angle_tolerance` radians of geodesic angle.

@@ -153,8 +153,8 @@ EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence s
   } else {
     a = qw - qv(j), b = qv(i) + qv(k) * s, c = qv(j) + qw, d = qv(k) * s - qv(i);
   }
-  const T ab = sqrt(a * a + b * b);
-  const T cd = sqrt(c * c + d * d);
+  const T ab = detail::safe_norm(Eigen::Matrix<T, 2, 1>(a, b));
+  const T cd = detail::safe_norm(Eigen::Matrix<T, 2, 1>(c, d));
   const T half_sum = atan2(b, a);
   const T half_diff = atan2(d, c);
 

@@ -21,7 +21,7 @@ Quaternion<T> slerp(const Quaternion<T>& q0, const Quaternion<T>& q1, const T& s
   const Quaternion<T> target = dot < T(0) ? -q1 : q1;
   const Quaternion<T> d = q0.conjugate() * target;  // the turn from q0 to q1, w ≥ 0
   const Vector3<T> v = d.vec();
-  const T sin_half = sqrt(v.squaredNorm());
+  const T sin_half = detail::safe_norm(v);
   if (sin_half == T(0)) {
     return q0;
   }

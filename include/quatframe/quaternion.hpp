@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
@@ -142,6 +143,31 @@ bool operator!=(const Quaternion<T>& a, const Quaternion<T>& b) {
 }
 
 namespace detail {
+/// ‖v‖ without overflow or underflow: the plain √(v·v) when squaring the largest component can
+/// neither overflow nor go subnormal (about 1e-150 to 1e150 in double), else scaled by it first,
+/// so that components of 1e-161 or 1e231 keep full precision.
+template <typename T, int N>
+T safe_norm(const Eigen::Matrix<T, N, 1>& v) {
+  using std::sqrt;
+  using Real = typename Eigen::NumTraits<T>::Real;
+  static const Real lo = Real(4) * sqrt((std::numeric_limits<Real>::min)() / Eigen::NumTraits<Real>::epsilon());
+  static const Real hi = sqrt(Eigen::NumTraits<Real>::highest()) / Real(4);
+  const T largest = v.cwiseAbs().maxCoeff();
+  if (largest == T(0)) return T(0);
+  if (largest > T(lo) && largest < T(hi)) return sqrt(v.squaredNorm());
+  const Eigen::Matrix<T, N, 1> scaled = v / largest;
+  return largest * sqrt(scaled.squaredNorm());
+}
+
+/// v/‖v‖ for a non-zero v, accurate even when ‖v‖ itself would be subnormal (v is first scaled by
+/// its largest component, so the division never uses an imprecise tiny norm).
+template <typename T, int N>
+Eigen::Matrix<T, N, 1> unit_direction(const Eigen::Matrix<T, N, 1>& v) {
+  using std::sqrt;
+  const Eigen::Matrix<T, N, 1> scaled = v / v.cwiseAbs().maxCoeff();
+  return scaled / sqrt(scaled.squaredNorm());
+}
+
 /// sin(t)/t, accurate at and near t = 0 (Taylor series below t² ≤ √ε, where its error is < ε²).
 template <typename T>
 T sinc(const T& t) {
@@ -162,7 +188,7 @@ Quaternion<T> exp(const Quaternion<T>& q) {
   using std::exp;
   using std::sqrt;
   const Vector3<T> v = q.vec();
-  const T angle = sqrt(v.squaredNorm());
+  const T angle = detail::safe_norm(v);
   const T scale = exp(q.w());
   return Quaternion<T>(scale * cos(angle), (scale * detail::sinc(angle)) * v);
 }
@@ -181,7 +207,7 @@ Quaternion<T> log(const Quaternion<T>& q) {
     throw Error(ErrorCode::zero_norm, "quaternion for log is zero: log 0 is undefined");
   }
   const Vector3<T> v = q.vec();
-  const T vn = sqrt(v.squaredNorm());
+  const T vn = detail::safe_norm(v);
   const T half_log_n2 = log(n2) / T(2);
   if (vn == T(0)) {
     if (q.w() < T(0)) {

@@ -38,18 +38,20 @@ Quaternion<T> quaternion_from_mrp(const Vector3<T>& p_in) {
 }
 
 /// The Gibbs vector g = tan(θ/2)·n of a unit ^A_B q (not checked): −v/w. It is infinite for a
-/// half turn: when |w| is so small that g would overflow (or is 0) this throws
-/// Error(singular) — "Gibbs vector is infinite at 180°" — rather than returning Inf.
+/// half turn: when w is 0, or so small that g overflows, this throws Error(singular) —
+/// "Gibbs vector is infinite for a 180° turn" — rather than returning Inf.
 template <typename T>
 Vector3<T> gibbs_from_quaternion(const Quaternion<T>& q_in) {
-  using std::abs;
   const Quaternion<T> q = canonical(q_in);
-  const T s = q.vec().cwiseAbs().maxCoeff();
-  const T largest = Eigen::NumTraits<T>::highest();
-  if (q.w() == T(0) || s / largest >= abs(q.w())) {
-    throw Error(ErrorCode::singular, "Gibbs vector is infinite for a 180° turn (w = " + detail::str(q.w()) + ")");
+  if (q.w() == T(0)) {
+    throw Error(ErrorCode::singular, "Gibbs vector is infinite for a 180° turn (w = 0)");
   }
-  return (T(-1) / q.w()) * q.vec();
+  const Vector3<T> g = (T(-1) / q.w()) * q.vec();
+  if (!(detail::is_finite(g.x()) && detail::is_finite(g.y()) && detail::is_finite(g.z()))) {
+    throw Error(ErrorCode::singular, "Gibbs vector is infinite for a 180° turn (w = " + detail::str(q.w()) +
+                                         " is too close to 0 for it to be a double)");
+  }
+  return g;
 }
 
 /// ^A_B q from a Gibbs vector g (any finite g): (1, −g)/√(1 + ‖g‖²), evaluated without

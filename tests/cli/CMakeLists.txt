@@ -117,7 +117,7 @@ cli_test(gibbs_json RC 0 OUT "^\\{\"gibbs\":\\[0.0,0.0,1.0\\]\\}\n$" ARGS conver
 cli_test(mrp_to_quat RC 0 OUT "^0.707106781186547[56] 0 0 -0.707106781186547[56]\n$"
   ARGS convert --from mrp --to quat 0 0 0.41421356237309503)
 cli_test(gibbs_half_turn RC nonzero ERR "^quatframe: Gibbs vector is infinite for a 180° turn" ARGS convert --from quat --to gibbs 0 1 0 0)
-cli_test(scipy_quat_in RC 0 OUT "^0.1 -0.2 0.3\n$" ARGS convert --from quat --active --scalar-last --to rotvec
+cli_test(scipy_quat_in RC 0 OUT "^0.(1|0999999999999999[0-9]*) -0.(2|1999999999999999[0-9]*) 0.(3|2999999999999999[0-9]*|3000000000000000[0-9]*)\n$" ARGS convert --from quat --active --scalar-last --to rotvec
   0.049708843324859475 -0.09941768664971895 0.14912652997457843 0.9825509821552589)
 cli_test(scipy_quat_out RC 0 OUT "^0.04970884332485[0-9]* -0.0994176866497[0-9]* 0.1491265299745[0-9]* 0.982550982155[0-9]*\n$"
   ARGS convert --from rotvec --to quat --active --scalar-last 0.1 -0.2 0.3)

@@ -14,7 +14,9 @@ Real parse_one(std::string_view word, std::size_t position) {
   const std::string label = "value " + std::to_string(position) + " '" + std::string(word) + "'";
   std::string_view digits = word;
   if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
-  Real v = 0;
+  // Parsed as the nearest double: libstdc++ 12's from_chars for long double goes through strtold
+  // and reads past a buffer that is not NUL-terminated (found by tests/fuzz/fuzz_numbers).
+  double v = 0;
   const char* end = digits.data() + digits.size();
   const auto [ptr, ec] = std::from_chars(digits.data(), end, v);
   if (ec == std::errc::result_out_of_range) {
@@ -26,7 +28,7 @@ Real parse_one(std::string_view word, std::size_t position) {
   if (!std::isfinite(v)) {
     throw InputError(label + " is not finite");
   }
-  return v;
+  return Real(v);
 }
 
 bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r' || c == '\n'; }

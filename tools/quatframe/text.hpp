@@ -12,7 +12,8 @@
 
 namespace quatframe::tool {
 
-/// The tool computes in long double and rounds once to double when it prints.
+/// The tool reads numbers as the nearest double, computes in long double and rounds once to
+/// double when it prints.
 using Real = long double;
 
 /// A problem with the tool's input (as opposed to quatframe::Error from the library).
