@@ -51,6 +51,7 @@ if(PROJECT_IS_TOP_LEVEL)
 
   if(QUATFRAME_BUILD_TOOLS)
     add_subdirectory(tools/quatframe)
+    add_subdirectory(tools/accuracy)
   endif()
   if(QUATFRAME_BUILD_TESTS)
     enable_testing()

@@ -69,4 +69,7 @@ set_tests_properties(install.consumer PROPERTIES TIMEOUT 600 LABELS install)
 
 if(QUATFRAME_BUILD_TOOLS)
   add_subdirectory(cli)
+  # Accuracy regressions: every case of docs/accuracy.md within its bound.
+  add_test(NAME accuracy.check COMMAND quatframe_accuracy --samples 3000 --check)
+  set_tests_properties(accuracy.check PROPERTIES TIMEOUT 600)
 endif()

@@ -8,8 +8,9 @@
 namespace quatframe {
 
 /// The geodesic angle in [0, π] between two unit rotations a and b (not checked): the angle of
-/// the turn a⁻¹ ⊗ b, 2·atan2(‖vec‖, |w|). Sign-invariant (q ≡ −q) and exact for tiny angles,
-/// where the textbook 2·acos(|a·b|) loses half the digits.
+/// the turn a⁻¹ ⊗ b, 2·atan2(‖vec‖, |w|). Sign-invariant (q ≡ −q). Its error is a few ε radians
+/// at every angle (forming a⁻¹ ⊗ b costs that much), where the textbook 2·acos(|a·b|) loses
+/// √ε ≈ 1e-8 rad near 0.
 template <typename T>
 T angular_distance(const Quaternion<T>& a, const Quaternion<T>& b) {
   using std::abs;

@@ -17,14 +17,15 @@ T default_tolerance() {
   return T(scaled > floor ? scaled : floor);
 }
 
-/// Tolerance for calling an Euler decomposition a gimbal lock: 32·ε on the (√2-scaled) half-angle
-/// terms of Bernardes & Viollet, i.e. a middle angle within about 1e-14 rad (double) of 0, ±π/2
-/// or π. Inside it the third angle is 0 and the middle angle is snapped to the singular value,
-/// which moves the rotation by at most this much; outside it the general formulas are exact.
+/// Tolerance for calling an Euler decomposition a gimbal lock: 2·ε on the half-angle terms of
+/// Bernardes & Viollet, i.e. a middle angle within about 4ε (≈ 1e-15 rad in double) of 0, ±π/2
+/// or π — the lock itself, to rounding. Inside it the third angle is 0 and the middle angle is
+/// snapped to the singular value, which moves the rotation by at most about 4ε; outside it the
+/// general formulas rebuild the rotation to a few ε (docs/accuracy.md).
 template <typename T>
 T gimbal_lock_tolerance() {
   using Real = typename Eigen::NumTraits<T>::Real;
-  return T(Real(32) * Eigen::NumTraits<Real>::epsilon());
+  return T(Real(2) * Eigen::NumTraits<Real>::epsilon());
 }
 
 }  // namespace quatframe

@@ -1,0 +1,319 @@
+// quatframe accuracy report: the worst error of each double conversion and operation against the
+// same computation in long double (64-bit significand, 11 more bits than double) on the same
+// inputs, over random inputs and at the singular places. Errors are in ε = 2⁻⁵² (2.2e-16):
+// "abs" is the largest coefficient or angle error divided by ε (coefficients of unit quaternions
+// and matrices have scale 1), "rel" is relative to the reference's size, divided by ε.
+//
+//   accuracy [--samples N] [--markdown FILE] [--check]
+//
+// --check exits 1 when a case exceeds its bound: the regression test runs it (tests/CMakeLists).
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <quatframe/quatframe.hpp>
+
+namespace {
+
+using namespace quatframe;
+using LD = long double;
+using Qd = Quaternion<double>;
+using Ql = Quaternion<LD>;
+using Vd = Vector3<double>;
+using Vl = Vector3<LD>;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+const double kPi = std::acos(-1.0);
+
+std::mt19937_64 rng(20261214);
+double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
+Qd random_unit() { return random_rotation<double>(rng).normalized(); }
+Vd random_axis() {
+  std::normal_distribution<double> n;
+  return Vd(n(rng), n(rng), n(rng)).normalized();
+}
+/// log-uniform in [lo, hi]
+double log_uniform(double lo, double hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
+
+Ql wide(const Qd& q) { return q.cast<LD>(); }
+Vl wide(const Vd& v) { return v.cast<LD>(); }
+
+template <typename A, typename B>
+double abs_error(const Eigen::MatrixBase<A>& got, const Eigen::MatrixBase<B>& ref) {
+  return static_cast<double>((got.template cast<LD>() - ref).cwiseAbs().maxCoeff()) / kEps;
+}
+double quat_error(const Qd& got, const Ql& ref) {  // sign-free
+  return std::min(abs_error(got.wxyz(), ref.wxyz()), abs_error(got.wxyz(), Vector4<LD>(-ref.wxyz())));
+}
+template <typename A, typename B>
+double rel_error(const Eigen::MatrixBase<A>& got, const Eigen::MatrixBase<B>& ref) {
+  const LD size = ref.cwiseAbs().maxCoeff();
+  if (size == 0) return abs_error(got, ref);
+  return static_cast<double>((got.template cast<LD>() - ref).cwiseAbs().maxCoeff() / size) / kEps;
+}
+double angle_error(double got, LD ref) {  // modulo 2π
+  LD d = std::fmod(static_cast<LD>(got) - ref, 2 * static_cast<LD>(EIGEN_PI));
+  if (d > static_cast<LD>(EIGEN_PI)) d -= 2 * static_cast<LD>(EIGEN_PI);
+  if (d < -static_cast<LD>(EIGEN_PI)) d += 2 * static_cast<LD>(EIGEN_PI);
+  return static_cast<double>(std::abs(d)) / kEps;
+}
+
+struct Case {
+  std::string name;
+  std::string unit;  // "abs" or "rel" or "rebuild"
+  double bound;
+  std::function<double()> sample;  // one random input: its error
+  std::string note;
+};
+
+const char* const kSequences[] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
+
+std::vector<Case> cases() {
+  std::vector<Case> c;
+  c.push_back({"Hamilton product", "abs", 4,
+               [] {
+                 const Qd a = random_unit(), b = random_unit();
+                 return abs_error((a * b).wxyz(), (wide(a) * wide(b)).wxyz());
+               },
+               ""});
+  c.push_back({"transform a vector q ⊗ v ⊗ q*", "abs", 6,
+               [] {
+                 const Qd q = random_unit();
+                 const Vd v = random_axis();
+                 return abs_error(transform(q, v), transform(wide(q), wide(v)));
+               },
+               "unit v"});
+  c.push_back({"quaternion → matrix", "abs", 4,
+               [] {
+                 const Qd q = random_unit();
+                 return abs_error(matrix_from_quaternion(q), matrix_from_quaternion(wide(q)));
+               },
+               ""});
+  auto matrix_case = [](double angle) {
+    const Qd q = quaternion_from_axis_angle(random_axis(), angle);
+    const Matrix3<double> m = matrix_from_quaternion(q);
+    return quat_error(quaternion_from_matrix(m), quaternion_from_matrix(Matrix3<LD>(m.cast<LD>())));
+  };
+  c.push_back({"matrix → quaternion, random", "abs", 4, [=] { return matrix_case(uniform(0, kPi)); }, ""});
+  c.push_back({"matrix → quaternion, near 180° (π − δ, δ in [1e-12, 1e-3])", "abs", 4,
+               [=] { return matrix_case(kPi - log_uniform(1e-12, 1e-3)); }, "Shepperd's largest-component branch"});
+  c.push_back({"matrix → quaternion, near 0 (1e-12 to 1e-3 rad)", "abs", 4,
+               [=] { return matrix_case(log_uniform(1e-12, 1e-3)); }, ""});
+  c.push_back({"axis–angle → quaternion", "abs", 4,
+               [] {
+                 const Vd n = random_axis();
+                 const double a = uniform(-kPi, kPi);
+                 return abs_error(quaternion_from_axis_angle(n, a).wxyz(),
+                                  quaternion_from_axis_angle(wide(n), static_cast<LD>(a)).wxyz());
+               },
+               ""});
+  c.push_back({"quaternion → axis–angle (angle)", "abs", 4,
+               [] {
+                 const Qd q = random_unit();
+                 return angle_error(axis_angle_from_quaternion(q).angle, axis_angle_from_quaternion(wide(q)).angle);
+               },
+               ""});
+  c.push_back({"rotation vector → quaternion, tiny (1e-12 to 1e-6 rad)", "rel", 4,
+               [] {
+                 const Vd r = log_uniform(1e-12, 1e-6) * random_axis();
+                 return rel_error(quaternion_from_rotation_vector(r).vec(),
+                                  quaternion_from_rotation_vector(wide(r)).vec());
+               },
+               "relative to the vector part"});
+  c.push_back({"quaternion → rotation vector, tiny (1e-12 to 1e-6 rad)", "rel", 4,
+               [] {
+                 const Qd q = quaternion_from_rotation_vector(Vd(log_uniform(1e-12, 1e-6) * random_axis()));
+                 return rel_error(rotation_vector_from_quaternion(q), rotation_vector_from_quaternion(wide(q)));
+               },
+               ""});
+  c.push_back({"quaternion → rotation vector, near π (π − δ, δ in [1e-9, 1e-3])", "rel", 4,
+               [] {
+                 const Qd q = quaternion_from_axis_angle(random_axis(), kPi - log_uniform(1e-9, 1e-3));
+                 return rel_error(rotation_vector_from_quaternion(q), rotation_vector_from_quaternion(wide(q)));
+               },
+               ""});
+  c.push_back({"quaternion → MRP", "rel", 4,
+               [] {
+                 const Qd q = random_unit();
+                 return rel_error(mrp_from_quaternion(q), mrp_from_quaternion(wide(q)));
+               },
+               ""});
+  c.push_back({"quaternion → Gibbs vector (abs(w) ≥ 1e-3)", "rel", 4,
+               [] {
+                 Qd q = random_unit();
+                 while (std::abs(q.w()) < 1e-3) q = random_unit();
+                 return rel_error(gibbs_from_quaternion(q), gibbs_from_quaternion(wide(q)));
+               },
+               ""});
+  for (const char* s : kSequences) {
+    for (const bool intrinsic : {true, false}) {
+      const EulerSequence seq = EulerSequence::parse(s);
+      const EulerFrame f = intrinsic ? EulerFrame::intrinsic : EulerFrame::extrinsic;
+      const std::string label = std::string(s) + (intrinsic ? " intrinsic" : " extrinsic");
+      c.push_back({"quaternion → Euler " + label + ", random", "abs", 8,
+                   [=] {
+                     const Qd q = random_unit();
+                     const auto e = euler_from_quaternion(q, seq, f);
+                     const auto r = euler_from_quaternion(wide(q), seq, f);
+                     if (e.gimbal_lock != r.gimbal_lock) return 1e9;
+                     double worst = 0;
+                     for (int i = 0; i < 3; ++i) worst = std::max(worst, angle_error(e.angles(i), r.angles(i)));
+                     return worst;
+                   },
+                   ""});
+      c.push_back(
+          {"quaternion → Euler " + label + ", at and near gimbal lock (δ = 0 or in [1e-15, 1e-5])", "rebuild", 8,
+           [=] {
+             const double lock =
+                 seq.is_proper() ? (uniform(0, 1) < 0.5 ? 0.0 : kPi) : (uniform(0, 1) < 0.5 ? -kPi / 2 : kPi / 2);
+             const double delta = uniform(0, 1) < 0.2 ? 0.0 : log_uniform(1e-15, 1e-5);  // 0: on the lock
+             const double middle = lock >= kPi / 2 ? lock - delta : lock + delta;
+             const Vd a(uniform(-kPi, kPi), middle, uniform(-kPi, kPi));
+             const Ql exact = quaternion_from_euler(Vl(a.cast<LD>()), seq, f);  // the rotation, in long double
+             const Qd q = Qd(static_cast<double>(exact.w()), static_cast<double>(exact.x()),
+                             static_cast<double>(exact.y()), static_cast<double>(exact.z()));
+             const auto e = euler_from_quaternion(q, seq, f);
+             // the angles returned must rebuild the input rotation
+             return static_cast<double>(
+                        angular_distance(quaternion_from_euler(Vl(e.angles.cast<LD>()), seq, f), wide(q))) /
+                    kEps;
+           },
+           "geodesic distance of the rebuilt rotation, in ε rad; the angles themselves are ill-conditioned there"});
+    }
+  }
+  c.push_back({"Euler → quaternion (all 24 flavours)", "abs", 4,
+               [] {
+                 const EulerSequence seq = EulerSequence::parse(kSequences[static_cast<std::size_t>(uniform(0, 12))]);
+                 const EulerFrame f = uniform(0, 1) < 0.5 ? EulerFrame::intrinsic : EulerFrame::extrinsic;
+                 const Vd a(uniform(-kPi, kPi), uniform(-kPi, kPi), uniform(-kPi, kPi));
+                 return abs_error(quaternion_from_euler(a, seq, f).wxyz(),
+                                  quaternion_from_euler(Vl(a.cast<LD>()), seq, f).wxyz());
+               },
+               ""});
+  c.push_back({"slerp, random", "abs", 8,
+               [] {
+                 const Qd a = random_unit(), b = random_unit();
+                 const double s = uniform(0, 1);
+                 return abs_error(slerp(a, b, s).wxyz(), slerp(wide(a), wide(b), static_cast<LD>(s)).wxyz());
+               },
+               ""});
+  c.push_back({"slerp, nearly equal (1e-12 to 1e-6 rad apart)", "abs", 4,
+               [] {
+                 const Qd a = random_unit();
+                 const Qd b = a * quaternion_from_rotation_vector(Vd(log_uniform(1e-12, 1e-6) * random_axis()));
+                 const double s = uniform(0, 1);
+                 return abs_error(slerp(a, b, s).wxyz(), slerp(wide(a), wide(b), static_cast<LD>(s)).wxyz());
+               },
+               ""});
+  c.push_back({"slerp, nearly opposite (π − 1e-6 to π rad apart)", "abs", 8,
+               [] {
+                 const Qd a = random_unit();
+                 const Qd b = a * quaternion_from_rotation_vector(Vd((kPi - log_uniform(1e-12, 1e-6)) * random_axis()));
+                 const double s = uniform(0, 1);
+                 return quat_error(slerp(a, b, s), slerp(wide(a), wide(b), static_cast<LD>(s)));
+               },
+               ""});
+  c.push_back({"non-unit quaternion inside the tolerance → frame rotation", "abs", 4,
+               [] {
+                 const Qd q = random_unit() * (1 + uniform(-0.99e-6, 0.99e-6));
+                 struct A {};
+                 struct B {};
+                 const auto r = FrameRotation<B, A>::from_quaternion(q);
+                 return abs_error(r.quaternion().wxyz(), wide(q).normalized().wxyz());
+               },
+               ""});
+  c.push_back({"quaternion log (unit)", "abs", 4,
+               [] {
+                 const Qd q = random_unit();
+                 return abs_error(log(q).wxyz(), log(wide(q)).wxyz());
+               },
+               ""});
+  c.push_back({"geodesic distance, tiny (1e-12 to 1e-6 rad)", "abs", 4,
+               [] {
+                 const Qd a = random_unit();
+                 const Qd b = a * quaternion_from_rotation_vector(Vd(log_uniform(1e-12, 1e-6) * random_axis()));
+                 const LD ref = angular_distance(wide(a), wide(b));
+                 return static_cast<double>(std::abs(static_cast<LD>(angular_distance(a, b)) - ref)) / kEps;
+               },
+               "absolute: forming a⁻¹ ⊗ b of two double inputs costs ε; 2·acos(a·b) would lose √ε"});
+  c.push_back({"geodesic distance, random", "abs", 4,
+               [] {
+                 const Qd a = random_unit(), b = random_unit();
+                 return angle_error(angular_distance(a, b), angular_distance(wide(a), wide(b)));
+               },
+               ""});
+  return c;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  long samples = 20000;
+  const char* markdown = nullptr;
+  bool check = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--samples") == 0 && i + 1 < argc) {
+      samples = std::atol(argv[++i]);
+    } else if (std::strcmp(argv[i], "--markdown") == 0 && i + 1 < argc) {
+      markdown = argv[++i];
+    } else if (std::strcmp(argv[i], "--check") == 0) {
+      check = true;
+    } else {
+      std::fprintf(stderr, "usage: accuracy [--samples N] [--markdown FILE] [--check]\n");
+      return 2;
+    }
+  }
+  std::string table = "| case | measure | worst error (ε) | bound (ε) | note |\n|---|---|---|---|---|\n";
+  int failed = 0;
+  for (const Case& c : cases()) {
+    double worst = 0;
+    for (long i = 0; i < samples; ++i) worst = std::max(worst, c.sample());
+    const bool ok = worst <= c.bound;
+    failed += ok ? 0 : 1;
+    char row[512];
+    std::snprintf(row, sizeof row, "| %s | %s | %.2f | %.0f | %s%s |\n", c.name.c_str(), c.unit.c_str(), worst, c.bound,
+                  ok ? "" : "**over the bound** ", c.note.c_str());
+    table += row;
+    std::printf("%-80s %-8s worst %8.2f ε  bound %3.0f %s\n", c.name.c_str(), c.unit.c_str(), worst, c.bound,
+                ok ? "" : "OVER");
+  }
+  if (markdown != nullptr) {
+    std::FILE* f = std::fopen(markdown, "w");
+    if (f == nullptr) {
+      std::fprintf(stderr, "accuracy: cannot write %s\n", markdown);
+      return 2;
+    }
+    std::fprintf(
+        f,
+        "# quatframe accuracy\n\n"
+        "Written by `build/tools/accuracy/accuracy --samples %ld --markdown docs/accuracy.md` (source:\n"
+        "`tools/accuracy/accuracy.cpp`). Each case runs the double computation and the same computation in\n"
+        "long double (11 more bits) on the same double inputs, over %ld random inputs per case, and reports\n"
+        "the worst difference in ε = 2⁻⁵² ≈ 2.2e-16:\n\n"
+        "- **abs**: largest coefficient or angle difference / ε (unit quaternions and matrices have scale 1);\n"
+        "- **rel**: difference relative to the reference's largest component / ε;\n"
+        "- **rebuild**: near a gimbal lock the angles are ill-conditioned (a 1e-15 change of the input moves\n"
+        "  the first and third angle by up to 1e-15/δ), so what is measured is whether the returned angles\n"
+        "  rebuild the input rotation: the geodesic distance, in ε radians.\n\n"
+        "The test `accuracy.check` runs it with fewer samples and fails when any case exceeds its bound.\n\n%s\n"
+        "## What cannot be better, and why\n\n"
+        "- Euler angles near a gimbal lock: see *rebuild* above; no method can return well-conditioned angles\n"
+        "  there, so quatframe guarantees the rotation instead.\n"
+        "- Tait–Bryan middle angle near 0: the direct method computes it as 2·atan2(·) − π/2, so its error is\n"
+        "  absolute (a few ε rad), not relative: a middle angle of 1e-20 rad comes back as 0 ± 1e-16.\n"
+        "- A matrix just inside the orthonormality tolerance: its quaternion is Shepperd's of the given matrix,\n"
+        "  which differs from the nearest rotation by O(tolerance); that is a property of the input, not an\n"
+        "  error of the conversion, and is not listed.\n",
+        samples, samples, table.c_str());
+    std::fclose(f);
+  }
+  if (check && failed > 0) {
+    std::fprintf(stderr, "accuracy: %d case(s) over their bound\n", failed);
+    return 1;
+  }
+  return 0;
+}
