@@ -14,7 +14,8 @@ add_executable(quatframe_tests
   scipy_reference_test.cpp
   transform_test.cpp
   frame_graph_test.cpp
-  frames_file_test.cpp)
+  frames_file_test.cpp
+  batch_test.cpp)
 target_link_libraries(quatframe_tests PRIVATE quatframe::quatframe quatframe::frames_file GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(quatframe_tests PRIVATE QUATFRAME_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
@@ -67,6 +68,11 @@ add_test(NAME install.consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 set_tests_properties(install.consumer PROPERTIES TIMEOUT 600 LABELS install)
 
+if(QUATFRAME_BUILD_BENCHMARKS)
+  # Every benchmark once, briefly: proves they run; no timing is judged in tests.
+  add_test(NAME benchmarks.smoke COMMAND quatframe_benchmarks --benchmark_min_time=0.0001 --benchmark_filter=-/10000000)
+  set_tests_properties(benchmarks.smoke PROPERTIES TIMEOUT 600 LABELS benchmark)
+endif()
 if(QUATFRAME_BUILD_TOOLS)
   add_subdirectory(cli)
   # Accuracy regressions: every case of docs/accuracy.md within its bound.

@@ -4,6 +4,7 @@
 
 #include "attitude.hpp"
 #include "axis_angle.hpp"
+#include "batch.hpp"
 #include "conventions.hpp"
 #include "distance.hpp"
 #include "error.hpp"

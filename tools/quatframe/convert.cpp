@@ -101,9 +101,12 @@ std::vector<double> doubles(std::initializer_list<Real> values) {
 
 std::string text_line(std::initializer_list<Real> values) {
   std::string out;
+  out.reserve(24 * values.size());
+  bool first = true;
   for (Real v : values) {
-    if (!out.empty()) out += ' ';
-    out += number(v);
+    if (!first) out += ' ';
+    first = false;
+    append_number(out, v);
   }
   return out;
 }
@@ -211,8 +214,13 @@ std::string convert_one(const ConvertOptions& options, const std::vector<Real>& 
 }
 
 std::size_t convert_stream(const ConvertOptions& options, std::istream& in, std::FILE* out) {
+  std::vector<Real> values;  // reused line after line
   return stream_lines(
-      in, out, [&](std::string_view line) { return convert_one(options, parse_numbers(line)); },
+      in, out,
+      [&](std::string_view line) {
+        parse_numbers_into(line, values);
+        return convert_one(options, values);
+      },
       StreamErrors{options.keep_going, options.json});
 }
 

@@ -11,7 +11,7 @@ namespace quatframe::tool {
 namespace {
 
 Real parse_one(std::string_view word, std::size_t position) {
-  const std::string label = "value " + std::to_string(position) + " '" + std::string(word) + "'";
+  auto label = [&] { return "value " + std::to_string(position) + " '" + std::string(word) + "'"; };
   std::string_view digits = word;
   if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
   // Parsed as the nearest double: libstdc++ 12's from_chars for long double goes through strtold
@@ -20,13 +20,13 @@ Real parse_one(std::string_view word, std::size_t position) {
   const char* end = digits.data() + digits.size();
   const auto [ptr, ec] = std::from_chars(digits.data(), end, v);
   if (ec == std::errc::result_out_of_range) {
-    throw InputError(label + " is out of range");
+    throw InputError(label() + " is out of range");
   }
   if (ec != std::errc() || ptr != end || digits.empty()) {
-    throw InputError(label + " is not a number");
+    throw InputError(label() + " is not a number");
   }
   if (!std::isfinite(v)) {
-    throw InputError(label + " is not finite");
+    throw InputError(label() + " is not finite");
   }
   return Real(v);
 }
@@ -52,6 +52,11 @@ std::vector<Real> parse_numbers(std::string_view line) {
   std::vector<Real> out;
   append_numbers(line, out);
   return out;
+}
+
+void parse_numbers_into(std::string_view line, std::vector<Real>& out) {
+  out.clear();
+  append_numbers(line, out);
 }
 
 std::vector<Real> parse_numbers(const std::vector<std::string>& words) {
@@ -113,10 +118,18 @@ std::size_t stream_lines(std::istream& in, std::FILE* out,
   return bad_lines;
 }
 
-std::string number(Real v) {
+void append_number(std::string& out, Real v) {
   double d = static_cast<double>(v);
   if (d == 0) d = 0;  // no "-0"
-  return fmt::format("{}", d);
+  char buf[32];
+  const auto result = std::to_chars(buf, buf + sizeof buf, d);
+  out.append(buf, result.ptr);
+}
+
+std::string number(Real v) {
+  std::string out;
+  append_number(out, v);
+  return out;
 }
 
 namespace {

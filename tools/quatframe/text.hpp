@@ -26,6 +26,9 @@ class InputError : public std::runtime_error {
 /// each piece as a finite number. Throws InputError("value 2 'abc' is not a number") and the like.
 std::vector<Real> parse_numbers(std::string_view line);
 
+/// The same into `out` (cleared first), reusing its memory: the streaming hot path.
+void parse_numbers_into(std::string_view line, std::vector<Real>& out);
+
 /// Parses each string as one finite number (command-line values); throws InputError naming it.
 std::vector<Real> parse_numbers(const std::vector<std::string>& words);
 
@@ -52,6 +55,8 @@ void write_all(std::FILE* out, const std::string& s);
 
 /// Shortest text that reads back as the same double (v rounded to double; −0 printed as 0).
 std::string number(Real v);
+/// The same, appended to `out`.
+void append_number(std::string& out, Real v);
 
 /// The value of exact_form(v) as a number: v snapped to 0, ±1, ±1/2, ±√2/2 or ±√3/2 (rounded)
 /// when within 1e-13 of one, otherwise v; −0 becomes 0.
