@@ -46,7 +46,7 @@ Vector3<T> gibbs_from_quaternion(const Quaternion<T>& q_in) {
   if (q.w() == T(0)) {
     throw Error(ErrorCode::singular, "Gibbs vector is infinite for a 180° turn (w = 0)");
   }
-  const Vector3<T> g = (T(-1) / q.w()) * q.vec();
+  Vector3<T> g = (T(-1) / q.w()) * q.vec();
   if (!(detail::is_finite(g.x()) && detail::is_finite(g.y()) && detail::is_finite(g.z()))) {
     throw Error(ErrorCode::singular, "Gibbs vector is infinite for a 180° turn (w = " + detail::str(q.w()) +
                                          " is too close to 0 for it to be a double)");

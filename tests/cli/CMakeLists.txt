@@ -180,3 +180,5 @@ cli_test(keep_going RC 1 STDIN keep_going.txt
 cli_test(keep_going_json RC 1 STDIN keep_going.txt
   OUT "^\\{\"rotvec\":.0.0,0.0,0.0.\\}\n\\{\"error\":\"line 2: value 2 'x' is not a number\"\\}\n\n\\{\"error\":\"line 4: "
   ARGS convert --from quat --to rotvec --keep-going --json)
+cli_test(fast_double RC 0 OUT "^0.5[0-9]* -0.[45][0-9]* -0.[45][0-9]* 0.[45][0-9]*\n$"
+  ARGS convert --fast --from euler --seq zyx --intrinsic --degrees --to quat -- -90 90 0)

@@ -10,14 +10,16 @@
 namespace quatframe::tool {
 namespace {
 
-using Q = Quaternion<Real>;
-using V = Vector3<Real>;
-using M = Matrix3<Real>;
+constexpr long double kPi = 3.141592653589793238462643383279502884L;
 
-constexpr Real kPi = 3.141592653589793238462643383279502884L;
-
-Real to_radians(const ConvertOptions& o, Real a) { return o.degrees ? a * (kPi / 180) : a; }
-Real from_radians(const ConvertOptions& o, Real a) { return o.degrees ? a * (180 / kPi) : a; }
+template <typename T>
+T to_radians(const ConvertOptions& o, T a) {
+  return o.degrees ? a * (T(kPi) / T(180)) : a;
+}
+template <typename T>
+T from_radians(const ConvertOptions& o, T a) {
+  return o.degrees ? a * (T(180) / T(kPi)) : a;
+}
 
 std::size_t value_count(Format f) {
   switch (f) {
@@ -58,65 +60,76 @@ const char* value_names(Format f) {
 }
 
 /// ^A_B q from the input values, validated by the library.
-Q read_rotation(const ConvertOptions& o, const std::vector<Real>& v) {
-  if (v.size() != value_count(o.from)) {
+template <typename T>
+Quaternion<T> read_rotation(const ConvertOptions& o, const std::vector<Real>& values) {
+  using Q = Quaternion<T>;
+  using V = Vector3<T>;
+  using M = Matrix3<T>;
+  const auto v = [&](std::size_t i) { return static_cast<T>(values[i]); };
+  if (values.size() != value_count(o.from)) {
     throw InputError(
-        fmt::format("expected {} values for {}, got {}", value_count(o.from), value_names(o.from), v.size()));
+        fmt::format("expected {} values for {}, got {}", value_count(o.from), value_names(o.from), values.size()));
   }
   switch (o.from) {
     case Format::quat: {
-      const Q written = o.scalar_last ? Q(v[3], v[0], v[1], v[2]) : Q(v[0], v[1], v[2], v[3]);
-      check_unit_quaternion(written, o.tolerance);
+      const Q written = o.scalar_last ? Q(v(3), v(0), v(1), v(2)) : Q(v(0), v(1), v(2), v(3));
+      check_unit_quaternion(written, static_cast<T>(o.tolerance));
       const Q q = written.normalized();
       return o.active ? frame_from_active(q) : q;
     }
     case Format::matrix: {
       M m;
-      m << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
-      return quaternion_from_matrix(m, o.tolerance);
+      m << v(0), v(1), v(2), v(3), v(4), v(5), v(6), v(7), v(8);
+      return quaternion_from_matrix(m, static_cast<T>(o.tolerance));
     }
     case Format::axis_angle:
-      return quaternion_from_axis_angle(V(v[0], v[1], v[2]), to_radians(o, v[3]), o.tolerance);
+      return quaternion_from_axis_angle(V(v(0), v(1), v(2)), to_radians(o, v(3)), static_cast<T>(o.tolerance));
     case Format::rotvec:
-      return quaternion_from_rotation_vector(V(to_radians(o, v[0]), to_radians(o, v[1]), to_radians(o, v[2])));
+      return quaternion_from_rotation_vector(V(to_radians(o, v(0)), to_radians(o, v(1)), to_radians(o, v(2))));
     case Format::euler:
-      return quaternion_from_euler(V(to_radians(o, v[0]), to_radians(o, v[1]), to_radians(o, v[2])), *o.sequence,
+      return quaternion_from_euler(V(to_radians(o, v(0)), to_radians(o, v(1)), to_radians(o, v(2))), *o.sequence,
                                    *o.frame);
     case Format::mrp:
-      return quaternion_from_mrp(V(v[0], v[1], v[2]));
+      return quaternion_from_mrp(V(v(0), v(1), v(2)));
     case Format::gibbs:
-      return quaternion_from_gibbs(V(v[0], v[1], v[2]));
+      return quaternion_from_gibbs(V(v(0), v(1), v(2)));
   }
   throw InputError("unknown input format");
 }
 
-std::vector<double> doubles(std::initializer_list<Real> values) {
+template <typename T>
+std::vector<double> doubles(std::initializer_list<T> values) {
   std::vector<double> out;
-  for (Real v : values) {
+  for (T v : values) {
     const double d = static_cast<double>(v);
     out.push_back(d == 0 ? 0.0 : d);
   }
   return out;
 }
 
-std::string text_line(std::initializer_list<Real> values) {
+template <typename T>
+std::string text_line(std::initializer_list<T> values) {
   std::string out;
   out.reserve(24 * values.size());
   bool first = true;
-  for (Real v : values) {
+  for (T v : values) {
     if (!first) out += ' ';
     first = false;
-    append_number(out, v);
+    append_number(out, static_cast<Real>(v));
   }
   return out;
 }
 
-std::string write_rotation(const ConvertOptions& o, const Q& q_in) {
+template <typename T>
+std::string write_rotation(const ConvertOptions& o, const Quaternion<T>& q_in) {
+  using Q = Quaternion<T>;
+  using V = Vector3<T>;
+  using M = Matrix3<T>;
   const Q q = canonical(q_in);
   switch (o.to) {
     case Format::quat: {
       const Q out = o.active ? canonical(active_from_frame(q)) : q;
-      const Vector4<Real> c = o.scalar_last ? to_scalar_last(out) : out.wxyz();
+      const Vector4<T> c = o.scalar_last ? to_scalar_last(out) : out.wxyz();
       if (o.json) {
         nlohmann::json j{{"quat", doubles({c(0), c(1), c(2), c(3)})}};
         if (o.active || o.scalar_last) {  // say so whenever it is not the default (w x y z, frame rotation)
@@ -139,8 +152,8 @@ std::string write_rotation(const ConvertOptions& o, const Q& q_in) {
       return text_line({m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)});
     }
     case Format::axis_angle: {
-      const AxisAngle<Real> aa = axis_angle_from_quaternion(q);
-      const Real angle = from_radians(o, aa.angle);
+      const AxisAngle<T> aa = axis_angle_from_quaternion(q);
+      const T angle = from_radians(o, aa.angle);
       if (o.json) {
         return nlohmann::json{
             {"axis_angle",
@@ -151,7 +164,7 @@ std::string write_rotation(const ConvertOptions& o, const Q& q_in) {
     }
     case Format::rotvec: {
       const V r = rotation_vector_from_quaternion(q);
-      const Real x = from_radians(o, r.x()), y = from_radians(o, r.y()), z = from_radians(o, r.z());
+      const T x = from_radians(o, r.x()), y = from_radians(o, r.y()), z = from_radians(o, r.z());
       if (o.json) return nlohmann::json{{"rotvec", doubles({x, y, z})}}.dump();
       return text_line({x, y, z});
     }
@@ -166,8 +179,8 @@ std::string write_rotation(const ConvertOptions& o, const Q& q_in) {
       return text_line({g.x(), g.y(), g.z()});
     }
     case Format::euler: {
-      const EulerAngles<Real> e = euler_from_quaternion(q, *o.sequence, *o.frame);
-      const Real a = from_radians(o, e.angles(0)), b = from_radians(o, e.angles(1)), c = from_radians(o, e.angles(2));
+      const EulerAngles<T> e = euler_from_quaternion(q, *o.sequence, *o.frame);
+      const T a = from_radians(o, e.angles(0)), b = from_radians(o, e.angles(1)), c = from_radians(o, e.angles(2));
       if (o.json) {
         return nlohmann::json{{"euler",
                                {{"seq", o.sequence->name()},
@@ -210,7 +223,8 @@ void check_options(const ConvertOptions& o) {
 }
 
 std::string convert_one(const ConvertOptions& options, const std::vector<Real>& values) {
-  return write_rotation(options, read_rotation(options, values));
+  if (options.fast) return write_rotation<double>(options, read_rotation<double>(options, values));
+  return write_rotation<Real>(options, read_rotation<Real>(options, values));
 }
 
 std::size_t convert_stream(const ConvertOptions& options, std::istream& in, std::FILE* out) {

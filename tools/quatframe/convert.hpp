@@ -29,6 +29,7 @@ struct ConvertOptions {
   bool scalar_last = false;               // quaternions are written (x, y, z, w)
   bool json = false;                      // one JSON object per rotation
   bool keep_going = false;                // streaming: mark a bad line and carry on
+  bool fast = false;                      // compute in double instead of long double
   Real tolerance = default_tolerance<Real>();
 };
 

@@ -71,7 +71,10 @@ int main(int argc, char** argv) {
                                      "the same numbers as --active --scalar-last");
   jpl_flag->excludes(active_flag)->excludes(scalar_last_flag);
   convert->add_flag("--json", json, "One JSON object per rotation");
-  bool keep_going = false;
+  bool keep_going = false, fast = false;
+  convert->add_flag("--fast", fast,
+                    "Compute in double instead of long double: several times the throughput, results within a few "
+                    "ulps instead of correctly rounded in most cases");
   convert->add_flag("--keep-going", keep_going,
                     "Streaming: for a bad line write '# error: …' (with --json {\"error\": …}) in its place and go on; "
                     "exit 1 at the end if any line was bad");
@@ -160,10 +163,12 @@ int main(int argc, char** argv) {
     options.scalar_last = scalar_last || jpl;
     options.json = json;
     options.keep_going = keep_going;
+    options.fast = fast;
     options.tolerance = tolerance;
     check_options(options);
     if (values.empty()) {
       std::ios::sync_with_stdio(false);
+      std::cin.tie(nullptr);
       const std::size_t bad = convert_stream(options, std::cin, stdout);
       if (bad > 0) {
         std::fprintf(stderr, "quatframe: %zu bad line%s\n", bad, bad == 1 ? "" : "s");
