@@ -80,7 +80,9 @@ Quaternion<T> quaternion_from_matrix_unchecked(const Matrix3<T>& m) {
     const T s = sqrt(T(1) - m(0, 0) - m(1, 1) + m(2, 2)) * T(2);  // 4z
     q = Quaternion<T>((m(1, 0) - m(0, 1)) / s, (m(0, 2) + m(2, 0)) / s, (m(1, 2) + m(2, 1)) / s, s / T(4));
   }
-  return q.normalized();
+  // Unit already for an orthonormal m; one rescale absorbs the rounding and any deviation
+  // inside the tolerance (s ≥ 1 here, so no division by a small number).
+  return (T(1) / q.norm()) * q;
 }
 }  // namespace detail
 

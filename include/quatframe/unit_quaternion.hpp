@@ -41,10 +41,11 @@ Quaternion<T> canonical(const Quaternion<T>& q) {
 /// v + 2w(u × v) + 2u × (u × v) with u the vector part: 15 multiplications, same result.
 template <typename T, typename Derived>
 Vector3<T> transform(const Quaternion<T>& q, const Eigen::MatrixBase<Derived>& v) {
-  const Vector3<T> u = q.vec();
-  const Vector3<T> vv = v;
-  const Vector3<T> t = T(2) * u.cross(vv);
-  return vv + q.w() * t + u.cross(t);
+  const T w = q.w(), ux = q.x(), uy = q.y(), uz = q.z();
+  const T x = v(0), y = v(1), z = v(2);
+  // t = 2 u × v; result = v + w t + u × t, written out so the compiler keeps it in registers.
+  const T tx = T(2) * (uy * z - uz * y), ty = T(2) * (uz * x - ux * z), tz = T(2) * (ux * y - uy * x);
+  return Vector3<T>(x + w * tx + (uy * tz - uz * ty), y + w * ty + (uz * tx - ux * tz), z + w * tz + (ux * ty - uy * tx));
 }
 
 /// True when a and b are the same rotation within tol: ‖a ∓ b‖∞ ≤ tol for one of the signs.

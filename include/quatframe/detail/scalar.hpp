@@ -36,8 +36,11 @@ long double plain_value(const T& x) {
 /// True when x is neither NaN nor infinite (generic: inf − inf and NaN compare unequal).
 template <typename T>
 bool is_finite(const T& x) {
-  const long double v = plain_value(x);
-  return std::isfinite(v);
+  if constexpr (std::is_arithmetic_v<T>) {
+    return std::isfinite(x);
+  } else {
+    return std::isfinite(plain_value(x));
+  }
 }
 
 /// The shortest text that reads back as the same double (v rounded to double).
