@@ -29,16 +29,7 @@ FrameGraph seed() {
   return g;
 }
 
-template <typename F>
-ErrorCode code_of(F&& f) {
-  try {
-    f();
-  } catch (const quatframe::Error& e) {
-    return e.code();
-  }
-  ADD_FAILURE() << "did not throw";
-  return ErrorCode::bad_file;
-}
+using qf_test::code_of;
 
 TEST(FrameGraph, EveryPairOfTheSeedsFrames) {
   const FrameGraph g = seed();

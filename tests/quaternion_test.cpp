@@ -69,15 +69,7 @@ TYPED_TEST(QuaternionTest, ZeroAndNonFiniteAreRejected) {
   using Q = quatframe::Quaternion<TypeParam>;
   const TypeParam nan = std::numeric_limits<TypeParam>::quiet_NaN();
   const TypeParam inf = std::numeric_limits<TypeParam>::infinity();
-  auto code_of = [](auto&& f) {
-    try {
-      f();
-    } catch (const quatframe::Error& e) {
-      return e.code();
-    }
-    ADD_FAILURE() << "did not throw";
-    return ErrorCode::unknown_sequence;
-  };
+  using qf_test::code_of;
   EXPECT_EQ(code_of([] { (void)Q(0, 0, 0, 0).inverse(); }), ErrorCode::zero_norm);
   EXPECT_EQ(code_of([] { (void)Q(0, 0, 0, 0).normalized(); }), ErrorCode::zero_norm);
   EXPECT_EQ(code_of([&] { (void)Q(1, nan, 0, 0).normalized(); }), ErrorCode::non_finite);

@@ -17,16 +17,7 @@ using M = quatframe::Matrix3<double>;
 const double pi = std::acos(-1.0);
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-template <typename F>
-ErrorCode code_of(F&& f) {
-  try {
-    f();
-  } catch (const quatframe::Error& e) {
-    return e.code();
-  }
-  ADD_FAILURE() << "did not throw";
-  return ErrorCode::unknown_sequence;
-}
+using qf_test::code_of;
 
 Q random_unit(std::mt19937_64& rng) {
   std::normal_distribution<double> n;

@@ -32,4 +32,16 @@ template <typename T>
   return near_quat(got, want, tol);
 }
 
+/// The ErrorCode of the quatframe::Error that f throws; a test failure if it throws none.
+template <typename F>
+quatframe::ErrorCode code_of(F&& f) {
+  try {
+    f();
+  } catch (const quatframe::Error& e) {
+    return e.code();
+  }
+  ADD_FAILURE() << "did not throw";
+  return quatframe::ErrorCode::bad_file;
+}
+
 }  // namespace qf_test
