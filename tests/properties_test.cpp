@@ -64,7 +64,7 @@ FrameRotation<B, A, T> random_rotation() {
 
 template <typename T>
 bool same_rotation(const quatframe::Quaternion<T>& a, const quatframe::Quaternion<T>& b, T tol) {
-  return quatframe::is_same_rotation(a, b, tol);
+  return static_cast<bool>(qf_test::same_rotation(a, b, static_cast<double>(tol)));
 }
 
 template <typename T>

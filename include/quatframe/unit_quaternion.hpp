@@ -45,15 +45,8 @@ Vector3<T> transform(const Quaternion<T>& q, const Eigen::MatrixBase<Derived>& v
   const T x = v(0), y = v(1), z = v(2);
   // t = 2 u × v; result = v + w t + u × t, written out so the compiler keeps it in registers.
   const T tx = T(2) * (uy * z - uz * y), ty = T(2) * (uz * x - ux * z), tz = T(2) * (ux * y - uy * x);
-  return Vector3<T>(x + w * tx + (uy * tz - uz * ty), y + w * ty + (uz * tx - ux * tz), z + w * tz + (ux * ty - uy * tx));
-}
-
-/// True when a and b are the same rotation within tol: ‖a ∓ b‖∞ ≤ tol for one of the signs.
-template <typename T>
-bool is_same_rotation(const Quaternion<T>& a, const Quaternion<T>& b, const T& tol) {
-  const Vector4<T> d1 = a.wxyz() - b.wxyz();
-  const Vector4<T> d2 = a.wxyz() + b.wxyz();
-  return d1.cwiseAbs().maxCoeff() <= tol || d2.cwiseAbs().maxCoeff() <= tol;
+  return Vector3<T>(x + w * tx + (uy * tz - uz * ty), y + w * ty + (uz * tx - ux * tz),
+                    z + w * tz + (ux * ty - uy * tx));
 }
 
 }  // namespace quatframe
