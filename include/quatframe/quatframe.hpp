@@ -16,6 +16,7 @@
 #include "quaternion.hpp"
 #include "random.hpp"
 #include "rodrigues.hpp"
+#include "so3.hpp"
 #include "tolerance.hpp"
 #include "transform.hpp"
 #include "unit_quaternion.hpp"

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <charconv>
+#include <limits>
 #include <string>
 #include <type_traits>
 
@@ -30,6 +31,21 @@ long double plain_value(const T& x) {
     return plain_value(x.a);
   } else {
     return static_cast<long double>(x);
+  }
+}
+
+/// The machine epsilon of the floating-point type underneath T: T's own for float, double and
+/// long double; that of the value type for Eigen's AutoDiffScalar and ceres' Jet.
+template <typename T>
+constexpr long double base_epsilon() {
+  if constexpr (std::is_floating_point_v<T>) {
+    return static_cast<long double>(std::numeric_limits<T>::epsilon());
+  } else if constexpr (has_value_member<T>::value) {
+    return base_epsilon<std::decay_t<decltype(std::declval<const T&>().value())>>();
+  } else if constexpr (has_a_member<T>::value) {
+    return base_epsilon<std::decay_t<decltype(std::declval<const T&>().a)>>();
+  } else {
+    return static_cast<long double>(std::numeric_limits<double>::epsilon());
   }
 }
 
