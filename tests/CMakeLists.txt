@@ -16,7 +16,8 @@ add_executable(quatframe_tests
   frame_graph_test.cpp
   frames_file_test.cpp
   batch_test.cpp
-  so3_test.cpp)
+  so3_test.cpp
+  calculus_test.cpp)
 target_link_libraries(quatframe_tests PRIVATE quatframe::quatframe quatframe::frames_file GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(quatframe_tests PRIVATE QUATFRAME_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"

@@ -22,6 +22,9 @@ enum class ErrorCode {
   needs_time,        ///< a lookup through a moving frame without a time
   out_of_range,      ///< a time outside a moving frame's data (no extrapolation asked)
   bad_file,          ///< a frames file that cannot be read or parsed, or has a wrong or unknown key
+  too_few,           ///< not enough data: no rotations to average, a zero total weight, one spline key
+  bad_weight,        ///< a weight that is negative, NaN or infinite
+  not_increasing,    ///< spline key times that are not strictly increasing
 };
 
 /// Thrown for bad input. `what()` is one sentence that says what was wrong and its value.

@@ -2,7 +2,9 @@
 // needs toml++ through the quatframe::frames_file target). Conventions: docs/conventions.md.
 #pragma once
 
+#include "alignment.hpp"
 #include "attitude.hpp"
+#include "averaging.hpp"
 #include "axis_angle.hpp"
 #include "batch.hpp"
 #include "conventions.hpp"
@@ -17,6 +19,7 @@
 #include "random.hpp"
 #include "rodrigues.hpp"
 #include "so3.hpp"
+#include "spline.hpp"
 #include "tolerance.hpp"
 #include "transform.hpp"
 #include "unit_quaternion.hpp"

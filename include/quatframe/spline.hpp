@@ -1,0 +1,208 @@
+// quatframe representations: a C²-smooth rotation spline through timed key rotations, with its
+// angular velocity and angular acceleration.
+//
+// The construction is the one of scipy's RotationSpline (N. Mayorov, "Smooth attitude
+// interpolation", 2019): write the orientation of B in A (the conjugate of the key ^A_B qᵢ) on
+// [tᵢ, tᵢ₊₁] as Pᵢ ⊗ Exp(φ(τ)), τ = t − tᵢ, with φ a cubic in τ that starts at 0 and ends at
+// Δᵢ = Log(Pᵢ⁻¹ ⊗ Pᵢ₊₁); the angular velocity ω = Jr(φ)·φ̇ at the keys is chosen so that the
+// angular acceleration is continuous too. That is a block-tridiagonal system in the interior
+// ωₖ, linear but for a term quadratic in φ̇, solved by fixed-point iteration on that term
+// (Eigen's SparseLU factors the matrix once); at the two ends ω is the chord rate Δ/h of the end
+// segment. The iteration runs to rounding (scipy stops at 1e-9).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include "so3.hpp"
+#include "tolerance.hpp"
+#include "unit_quaternion.hpp"
+
+namespace quatframe {
+
+template <typename T>
+class RotationSpline {
+ public:
+  /// The spline through keys[i] = ^A_B q at times[i]. Throws Error(too_few) for fewer than two
+  /// keys or counts that differ, Error(non_finite) for a NaN/Inf time, Error(not_increasing) for
+  /// times that do not strictly increase, what check_unit_quaternion(key, tol) throws for a key,
+  /// and Error(singular) if the iteration for the angular velocities does not settle (keys more
+  /// than about a half turn apart between neighbours, where Log jumps).
+  RotationSpline(std::vector<T> times, const std::vector<Quaternion<T>>& keys, const T& tol = default_tolerance<T>())
+      : times_(std::move(times)) {
+    const std::size_t n = times_.size();
+    if (keys.size() != n) {
+      throw Error(ErrorCode::too_few,
+                  std::to_string(n) + " times for " + std::to_string(keys.size()) + " key rotations");
+    }
+    if (n < 2) throw Error(ErrorCode::too_few, "a rotation spline needs at least 2 keys, got " + std::to_string(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      detail::require_finite(("time of key " + std::to_string(i + 1)).c_str(), times_[i]);
+      if (i > 0 && !(times_[i] > times_[i - 1])) {
+        throw Error(ErrorCode::not_increasing, "key times must increase: key " + std::to_string(i + 1) + " at " +
+                                                   detail::str(times_[i]) + " follows " + detail::str(times_[i - 1]));
+      }
+      check_unit_quaternion(keys[i], tol);
+      orientation_.push_back(keys[i].normalized().conjugate());
+    }
+    solve();
+  }
+
+  [[nodiscard]] T start_time() const { return times_.front(); }
+  [[nodiscard]] T end_time() const { return times_.back(); }
+  /// Fixed-point iterations the construction took (0 for two keys).
+  [[nodiscard]] int iterations() const { return iterations_; }
+
+  /// ^A_B q at time t (the keys exactly at their times). Throws Error(out_of_range) outside
+  /// [start_time, end_time].
+  [[nodiscard]] Quaternion<T> rotation(const T& t) const {
+    const Segment s = locate(t);
+    return canonical((orientation_[s.index] * so3::exp(s.phi)).conjugate());
+  }
+
+  /// The angular velocity (rad/s) of B relative to A at time t, in B coordinates — what a
+  /// gyroscope fixed in B reads. Throws as rotation().
+  [[nodiscard]] Vector3<T> angular_velocity(const T& t) const {
+    const Segment s = locate(t);
+    return so3::right_jacobian(s.phi) * s.phi_dot;
+  }
+
+  /// The angular acceleration (rad/s²) of B relative to A at time t, in B coordinates (the
+  /// derivative of angular_velocity; the same in A coordinates, turned). Continuous, also at the
+  /// keys. Throws as rotation().
+  [[nodiscard]] Vector3<T> angular_acceleration(const T& t) const {
+    const Segment s = locate(t);
+    return so3::right_jacobian(s.phi) * s.phi_ddot + nonlinear_term(s.phi, s.phi_dot);
+  }
+
+ private:
+  struct Segment {
+    std::size_t index;
+    Vector3<T> phi, phi_dot, phi_ddot;
+  };
+
+  /// d/dt(Jr(φ))·φ̇: the part of the angular acceleration quadratic in φ̇.
+  static Vector3<T> nonlinear_term(const Vector3<T>& phi, const Vector3<T>& phi_dot) {
+    const T x = phi.squaredNorm();
+    const Vector3<T> c = phi.cross(phi_dot);
+    return phi.dot(phi_dot) * (so3::detail::rate_coefficient_1(x) * c +
+                               so3::detail::rate_coefficient_2(x) * phi.cross(c)) +
+           so3::detail::theta_minus_sin_over_cube(x) * phi_dot.cross(c);
+  }
+
+  Segment locate(const T& t) const {
+    detail::require_finite("spline time", t);
+    if (t < times_.front() || t > times_.back()) {
+      throw Error(ErrorCode::out_of_range, "time " + detail::str(t) + " is outside the spline's keys [" +
+                                               detail::str(times_.front()) + ", " + detail::str(times_.back()) + "]");
+    }
+    const auto it = std::upper_bound(times_.begin(), times_.end(), t);
+    std::size_t i = static_cast<std::size_t>(it - times_.begin());
+    i = i == 0 ? 0 : i - 1;
+    i = std::min(i, times_.size() - 2);
+    const T tau = t - times_[i];
+    const Vector3<T>& c1 = c1_[i];
+    const Vector3<T>& c2 = c2_[i];
+    const Vector3<T>& c3 = c3_[i];
+    return Segment{i, ((c3 * tau + c2) * tau + c1) * tau, (T(3) * c3 * tau + T(2) * c2) * tau + c1,
+                   T(6) * c3 * tau + T(2) * c2};
+  }
+
+  void solve() {
+    using std::abs;
+    const std::size_t n = times_.size();
+    const std::size_t m = n - 1;  // segments
+    std::vector<T> h(m);
+    std::vector<Vector3<T>> delta(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      h[i] = times_[i + 1] - times_[i];
+      delta[i] = so3::log(orientation_[i].conjugate() * orientation_[i + 1]);
+    }
+    std::vector<Vector3<T>> omega(n);  // angular velocity at each key
+    omega[0] = delta[0] / h[0];
+    omega[n - 1] = delta[m - 1] / h[m - 1];
+    for (std::size_t k = 1; k + 1 < n; ++k) omega[k] = delta[k] / h[k];  // starting guess
+    std::vector<Matrix3<T>> jr(m), jr_inv(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      jr[i] = so3::right_jacobian(delta[i]);
+      jr_inv[i] = so3::right_jacobian_inverse(delta[i]);
+    }
+    if (n > 2) {
+      // Equation at interior key k (rows 3(k−1)…): continuity of the angular acceleration,
+      // (2/h₋)·Jr(Δ₋)·ω_{k−1} + 4(1/h₋ + 1/h₊)·ω_k + (2/h₊)·Jr(Δ₊)⁻¹·ω_{k+1}
+      //   = 6Δ₋/h₋² + 6Δ₊/h₊² − N(Δ₋, Jr(Δ₋)⁻¹·ω_k),   with ₋ = segment k−1, ₊ = segment k.
+      const auto unknowns = static_cast<Eigen::Index>(3 * (n - 2));
+      std::vector<Eigen::Triplet<T>> entries;
+      const auto block = [&](std::size_t row_key, std::size_t col_key, const Matrix3<T>& b) {
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c)
+            entries.emplace_back(static_cast<Eigen::Index>(3 * (row_key - 1)) + r,
+                                 static_cast<Eigen::Index>(3 * (col_key - 1)) + c, b(r, c));
+      };
+      for (std::size_t k = 1; k + 1 < n; ++k) {
+        block(k, k, Matrix3<T>::Identity() * (T(4) * (T(1) / h[k - 1] + T(1) / h[k])));
+        if (k > 1) block(k, k - 1, (T(2) / h[k - 1]) * jr[k - 1]);
+        if (k + 2 < n) block(k, k + 1, (T(2) / h[k]) * jr_inv[k]);
+      }
+      Eigen::SparseMatrix<T> a(unknowns, unknowns);
+      a.setFromTriplets(entries.begin(), entries.end());
+      Eigen::SparseLU<Eigen::SparseMatrix<T>> lu;
+      lu.compute(a);
+      Eigen::Matrix<T, Eigen::Dynamic, 1> fixed(unknowns), rhs(unknowns), x(unknowns);
+      for (std::size_t k = 1; k + 1 < n; ++k) {
+        Vector3<T> b = T(6) * delta[k - 1] / (h[k - 1] * h[k - 1]) + T(6) * delta[k] / (h[k] * h[k]);
+        if (k == 1) b -= (T(2) / h[0]) * (jr[0] * omega[0]);
+        if (k + 2 == n) b -= (T(2) / h[k]) * (jr_inv[k] * omega[n - 1]);
+        fixed.template segment<3>(static_cast<Eigen::Index>(3 * (k - 1))) = b;
+      }
+      const T eps = Eigen::NumTraits<T>::epsilon();
+      bool settled = false;
+      for (iterations_ = 1; iterations_ <= 200; ++iterations_) {
+        for (std::size_t k = 1; k + 1 < n; ++k) {
+          rhs.template segment<3>(static_cast<Eigen::Index>(3 * (k - 1))) =
+              fixed.template segment<3>(static_cast<Eigen::Index>(3 * (k - 1))) -
+              nonlinear_term(delta[k - 1], Vector3<T>(jr_inv[k - 1] * omega[k]));
+        }
+        x = lu.solve(rhs);
+        T change = T(0), size = T(0);
+        for (std::size_t k = 1; k + 1 < n; ++k) {
+          const Vector3<T> next = x.template segment<3>(static_cast<Eigen::Index>(3 * (k - 1)));
+          change = std::max<T>(change, (next - omega[k]).cwiseAbs().maxCoeff());
+          size = std::max<T>(size, next.cwiseAbs().maxCoeff());
+          omega[k] = next;
+        }
+        if (!detail::is_finite(change)) break;
+        if (change <= T(8) * eps * size) {
+          settled = true;
+          break;
+        }
+      }
+      if (!settled) {
+        throw Error(ErrorCode::singular,
+                    "the rotation spline's angular velocities did not settle; are neighbouring keys more than a "
+                    "half turn apart?");
+      }
+    }
+    c1_.resize(m), c2_.resize(m), c3_.resize(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      const Vector3<T> a = omega[i];                  // φ̇ at the segment's start (Jr(0) = I)
+      const Vector3<T> b = jr_inv[i] * omega[i + 1];  // φ̇ at its end
+      c1_[i] = a;
+      c2_[i] = (T(3) * delta[i] - T(2) * h[i] * a - h[i] * b) / (h[i] * h[i]);
+      c3_[i] = (T(-2) * delta[i] + h[i] * a + h[i] * b) / (h[i] * h[i] * h[i]);
+    }
+  }
+
+  std::vector<T> times_;
+  std::vector<Quaternion<T>> orientation_;  // Pᵢ = conjugate of the key ^A_B qᵢ: B's axes in A
+  std::vector<Vector3<T>> c1_, c2_, c3_;    // φ(τ) = c1·τ + c2·τ² + c3·τ³ on each segment
+  int iterations_ = 0;
+};
+
+}  // namespace quatframe
