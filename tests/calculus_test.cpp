@@ -244,7 +244,7 @@ TEST(Align, OnePairAndParallelPairsGiveTheMinimalRotation) {
 
 TEST(Align, AntiparallelDirectionsGiveAHalfTurnNotTheIdentity) {
   // scipy issue #20660: a = −b returned the identity.
-  for (const V a : {V(1, 0, 0), V(0, 0, -2), V(0.3, -0.2, 0.9)}) {
+  for (const V& a : {V(1, 0, 0), V(0, 0, -2), V(0.3, -0.2, 0.9)}) {
     const auto r = quatframe::align_directions<double>({a}, {V(-a)});
     const M m = quatframe::matrix_from_quaternion(r.rotation);
     EXPECT_TRUE(near_mat(m * a, V(-a), 4 * eps * a.norm())) << a.transpose();

@@ -101,7 +101,9 @@ TEST(So3, LogInvertsExpToTheLastBits) {
     const Eigen::Vector3d backd = so3::log(so3::exp(phid));
     EXPECT_LE((backd - phid).norm(), 4e-16 * (1 + phid.norm())) << phi.transpose();
     // Relative precision for tiny angles, too.
-    if (phi.norm() > 0 && phi.norm() < 1e-6L) EXPECT_LE((backd - phid).norm() / phid.norm(), 4e-16);
+    if (phi.norm() > 0 && phi.norm() < 1e-6L) {
+      EXPECT_LE((backd - phid).norm() / phid.norm(), 4e-16);
+    }
   }
 }
 

@@ -60,9 +60,9 @@ namespace detail {
 /// Σ c[k]·x^k by Horner's rule.
 template <typename T, std::size_t N>
 T series(const long double (&c)[N], const T& x) {
-  T sum = T(c[N - 1]);
+  T sum = quatframe::detail::constant<T>(c[N - 1]);
   for (std::size_t k = N - 1; k-- > 0;) {
-    sum = sum * x + T(c[k]);
+    sum = sum * x + quatframe::detail::constant<T>(c[k]);
   }
   return sum;
 }
@@ -122,7 +122,7 @@ template <typename T>
 T one_minus_cos_over_sq(const T& x) {
   using std::cos;
   using std::sqrt;
-  if (x < T(series_limit)) return series(one_minus_cos_c, x);
+  if (x < quatframe::detail::constant<T>(series_limit)) return series(one_minus_cos_c, x);
   const T t = sqrt(x);
   return (T(1) - cos(t)) / x;
 }
@@ -132,7 +132,7 @@ template <typename T>
 T theta_minus_sin_over_cube(const T& x) {
   using std::sin;
   using std::sqrt;
-  if (x < T(series_limit)) return series(theta_minus_sin_c, x);
+  if (x < quatframe::detail::constant<T>(series_limit)) return series(theta_minus_sin_c, x);
   const T t = sqrt(x);
   return (t - sin(t)) / (x * t);
 }
@@ -146,7 +146,7 @@ T inverse_jacobian_coefficient(const T& x) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  if (x < T(series_limit)) {
+  if (x < quatframe::detail::constant<T>(series_limit)) {
     const T y = x / T(4);  // u²
     return series(sin_minus_u_cos_c, y) / (T(4) * series(sinc_c, y));
   }
@@ -161,7 +161,7 @@ T rate_coefficient_1(const T& x) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  if (x < T(series_limit)) return series(rate_d1_c, x);
+  if (x < quatframe::detail::constant<T>(series_limit)) return series(rate_d1_c, x);
   const T t = sqrt(x);
   return (T(2) * (T(1) - cos(t)) - t * sin(t)) / (x * x);
 }
@@ -172,7 +172,7 @@ T rate_coefficient_2(const T& x) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  if (x < T(series_limit)) return series(rate_d2_c, x);
+  if (x < quatframe::detail::constant<T>(series_limit)) return series(rate_d2_c, x);
   const T t = sqrt(x);
   return (T(3) * sin(t) - t * cos(t) - T(2) * t) / (x * x * t);
 }
@@ -199,7 +199,7 @@ Quaternion<T> exp(const Vector3<T>& phi) {
   using std::sin;
   using std::sqrt;
   const T x = phi.squaredNorm();
-  if (x < T(detail::exp_series_limit<T>())) {
+  if (x < quatframe::detail::constant<T>(detail::exp_series_limit<T>())) {
     const T y = x / T(4);  // (θ/2)²
     const T c = T(1) - y / T(2) * (T(1) - y / T(12) * (T(1) - y / T(30)));
     const T s_over_t = (T(1) - y / T(6) * (T(1) - y / T(20) * (T(1) - y / T(42)))) / T(2);  // sin(θ/2)/θ
@@ -221,7 +221,7 @@ Vector3<T> log(const Quaternion<T>& q) {
   const Vector3<T> v = flip ? Vector3<T>(-q.vec()) : q.vec();
   const T s2 = v.squaredNorm();
   const T w2 = w * w;
-  if (s2 < T(detail::log_series_limit<T>()) * w2) {
+  if (s2 < quatframe::detail::constant<T>(detail::log_series_limit<T>()) * w2) {
     const T t2 = s2 / w2;  // tan²(θ/2)
     const T atan_ratio =
         T(1) - t2 * (T(1) / T(3) - t2 * (T(1) / T(5) - t2 * (T(1) / T(7) - t2 / T(9))));  // atan t / t

@@ -182,3 +182,38 @@ cli_test(keep_going_json RC 1 STDIN keep_going.txt
   ARGS convert --from quat --to rotvec --keep-going --json)
 cli_test(fast_double RC 0 OUT "^0.5[0-9]* -0.[45][0-9]* -0.[45][0-9]* 0.[45][0-9]*\n$"
   ARGS convert --fast --from euler --seq zyx --intrinsic --degrees --to quat -- -90 90 0)
+
+# slerp, mean, align (issue 6): hand-solved values; scipy's are checked in tests/calculus_test.cpp.
+cli_test(slerp_half RC 0 OUT "^0.9238795325112867 0 0 0.3826834323650898\n$"
+  ARGS slerp --t 0.5 -- 1 0 0 0 0.7071067811865476 0 0 0.7071067811865476)
+cli_test(slerp_shorter_arc RC 0 OUT "^0.9238795325112867 0 0 0.3826834323650898\n$"
+  ARGS slerp --t 0.5 -- 1 0 0 0 -0.7071067811865476 0 0 -0.7071067811865476)
+cli_test(slerp_json RC 0 OUT "^\\{\"quat\":\\[0.7071067811865476,0.0,0.0,0.7071067811865476\\],\"t\":0.5\\}\n$"
+  ARGS slerp --t 0.5 --json -- 1 0 0 0 0 0 0 1)
+cli_test(slerp_count RC nonzero ERR "^quatframe: slerp takes 8 numbers \\(w1 x1 y1 z1 w2 x2 y2 z2\\), got 7\n$"
+  ARGS slerp --t 0.5 -- 1 0 0 0 1 0 0)
+cli_test(slerp_not_unit RC nonzero ERR "^quatframe: second quaternion: quaternion norm is 2, not 1"
+  ARGS slerp --t 0.5 -- 1 0 0 0 2 0 0 0)
+cli_test(slerp_needs_t RC nonzero ERR "--t is required" ARGS slerp -- 1 0 0 0 1 0 0 0)
+cli_test(mean_file RC 0 STDIN mean.txt OUT "^0.955790655322597[0-9]* 0 0 0.294047994718548[0-9]*\n$" ARGS mean)
+cli_test(mean_json RC 0 STDIN mean.txt
+  OUT "^\\{\"count\":2,\"method\":\"chordal\",\"quat\":\\[0.955790655322597[0-9]*,0.0,0.0,0.294047994718548[0-9]*\\],\"total_weight\":4.0\\}\n$"
+  ARGS mean --json)
+# The geodesic mean of the two is the weighted mean angle: 45° · 3/4 about z.
+cli_test(mean_geodesic RC 0 STDIN mean.txt OUT "^0.956940335732208[0-9]* 0 0 0.290284677254462[0-9]*\n$" ARGS mean --geodesic)
+cli_test(mean_bad_line RC nonzero STDIN mean_bad.txt OUT "^$"
+  ERR "^quatframe: line 3: expected 4 numbers \\(w x y z\\) or 5 \\(w x y z weight\\), got 3\n$" ARGS mean)
+cli_test(mean_bad_weight RC nonzero STDIN mean_bad_weight.txt ERR "^quatframe: line 2: weight -2 is not a finite number" ARGS mean)
+cli_test(mean_empty RC nonzero ERR "^quatframe: no rotations to average on standard input\n$" ARGS mean)
+cli_test(align_file RC 0 STDIN align.txt OUT "^0.7071067811865476 0 0 0.7071067811865476\n# rssd ${N}\n$" ARGS align)
+cli_test(align_json RC 0 STDIN align.txt
+  OUT "^\\{\"count\":3,\"covariance\":\\[\\[0.3333333333333333,0.0,0.0\\],\\[0.0,0.3333333333333333,0.0\\],\\[0.0,0.0,0.5\\]\\],\"quat\":\\[0.7071067811865476,0.0,0.0,0.7071067811865476\\],\"rssd\":${N},\"unique\":true\\}\n$"
+  ARGS align --json)
+cli_test(align_antiparallel RC 0 STDIN align_one.txt OUT "^0 0 0 1\n# rssd 0\n# not unique: " ARGS align)
+cli_test(align_bad_line RC nonzero STDIN align_bad.txt OUT "^$"
+  ERR "^quatframe: line 3: expected 6 numbers \\(xA yA zA xB yB zB\\) or 7 \\(xA yA zA xB yB zB weight\\), got 5\n$" ARGS align)
+# Through a pipe, as a shell user runs them.
+add_test(NAME cli.mean_pipe COMMAND sh -c "cat '${DATA}/mean.txt' | '${QF}' mean")
+set_tests_properties(cli.mean_pipe PROPERTIES PASS_REGULAR_EXPRESSION "^0.955790655322597[0-9]* 0 0 0.294047994718548[0-9]*\n$")
+add_test(NAME cli.align_pipe COMMAND sh -c "grep -v '^#' '${DATA}/align.txt' | '${QF}' align --json")
+set_tests_properties(cli.align_pipe PROPERTIES PASS_REGULAR_EXPRESSION "\"quat\":\\[0.7071067811865476,0.0,0.0,0.7071067811865476\\]")

@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/quatframe_tool/version.hpp @ONLY)
 
 # The tool's parsing, conversion and printing, apart from main() so that fuzzers link it too.
-add_library(quatframe_tool_core STATIC example.cpp convert.cpp frames.cpp text.cpp)
+add_library(quatframe_tool_core STATIC example.cpp convert.cpp frames.cpp calculus.cpp text.cpp)
 target_include_directories(quatframe_tool_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatframe_tool_core PUBLIC quatframe::quatframe quatframe::frames_file fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(quatframe_tool_core PRIVATE ${QUATFRAME_WARNINGS})

@@ -100,10 +100,7 @@ Quaternion<T> read_rotation(const ConvertOptions& o, const std::vector<Real>& va
 template <typename T>
 std::vector<double> doubles(std::initializer_list<T> values) {
   std::vector<double> out;
-  for (T v : values) {
-    const double d = static_cast<double>(v);
-    out.push_back(d == 0 ? 0.0 : d);
-  }
+  for (T v : values) out.push_back(json_number(static_cast<Real>(v)));
   return out;
 }
 

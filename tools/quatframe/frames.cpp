@@ -23,10 +23,7 @@ Real angle_out(const FramesOptions& o, Real radians) { return o.degrees ? radian
 
 std::vector<double> clean(const V& v) {
   std::vector<double> out;
-  for (int i = 0; i < 3; ++i) {
-    const double d = static_cast<double>(v(i));
-    out.push_back(d == 0 ? 0.0 : d);
-  }
+  for (int i = 0; i < 3; ++i) out.push_back(json_number(v(i)));
   return out;
 }
 /// Text of a 3-vector. Components smaller than 1e-15 of its largest are rounding residue of the

@@ -10,6 +10,7 @@
 #include <quatframe/error.hpp>
 #include <quatframe_tool/version.hpp>
 
+#include "calculus.hpp"
 #include "convert.hpp"
 #include "example.hpp"
 #include "frames.hpp"
@@ -115,6 +116,41 @@ int main(int argc, char** argv) {
   frames->add_flag("--degrees", fo.degrees, "Angles in degrees");
   frames->add_flag("--json", fo.json, "JSON output");
 
+  CLI::App* slerp_cmd = app.add_subcommand(
+      "slerp",
+      "The rotation a fraction T of the way from q1 to q2 along the shorter arc, at constant rate (T outside\n"
+      "[0, 1] extrapolates along the same arc). Quaternions w x y z, unit to --tolerance.");
+  SlerpOptions so;
+  std::vector<std::string> slerp_values;
+  double slerp_t = 0;
+  double slerp_tolerance = static_cast<double>(so.tolerance);
+  slerp_cmd->add_option("--t", slerp_t, "The fraction: 0 gives q1, 1 gives q2")->required();
+  slerp_cmd->add_flag("--json", so.json, "Print {\"quat\": [w, x, y, z], \"t\": T}");
+  slerp_cmd->add_option("--tolerance", slerp_tolerance, "How far from unit norm an input may be (default 1e-6)");
+  slerp_cmd->add_option("values", slerp_values, "w1 x1 y1 z1 w2 x2 y2 z2 (put -- before them)")->required();
+
+  CLI::App* mean_cmd = app.add_subcommand(
+      "mean",
+      "The mean of many estimates of one rotation ^A_B q: reads 'w x y z [weight]' per line of standard input.\n"
+      "Default: the chordal mean (Markley et al. 2007, as scipy's Rotation.mean), in constant memory;\n"
+      "--geodesic: the Karcher mean (least squares in the rotation angle). Signs of q do not matter.");
+  MeanOptions mo;
+  double mean_tolerance = static_cast<double>(mo.tolerance);
+  mean_cmd->add_flag("--json", mo.json, "Print {\"quat\": [...], \"method\", \"count\", \"total_weight\"}");
+  mean_cmd->add_flag("--geodesic", mo.geodesic, "The geodesic (Karcher) mean instead of the chordal one");
+  mean_cmd->add_option("--tolerance", mean_tolerance, "How far from unit norm an input may be (default 1e-6)");
+
+  CLI::App* align_cmd = app.add_subcommand(
+      "align",
+      "Wahba's problem: reads 'xA yA zA xB yB zB [weight]' per line of standard input (one direction seen in\n"
+      "frame A and in frame B) and prints ^A_B q, the frame rotation that best carries A coordinates to B\n"
+      "coordinates (minimising the weighted sum of squared residuals ‖b − M·a‖²), then '# rssd R', the root\n"
+      "of that sum. With one direction (or all on one line) it prints the smallest rotation and says so.");
+  AlignOptions ao;
+  align_cmd->add_flag("--json", ao.json,
+                      "Print {\"quat\": [...], \"rssd\", \"unique\", \"count\", \"covariance\"} (covariance of the "
+                      "error in B coordinates for weights 1/σ², or null)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -131,6 +167,25 @@ int main(int argc, char** argv) {
     if (example->parsed()) {
       const std::string out = run_example(example_json);
       std::fwrite(out.data(), 1, out.size(), stdout);
+      return 0;
+    }
+    if (slerp_cmd->parsed()) {
+      so.t = slerp_t;
+      so.tolerance = slerp_tolerance;
+      so.values = parse_numbers(slerp_values);
+      const std::string line = run_slerp(so) + "\n";
+      std::fwrite(line.data(), 1, line.size(), stdout);
+      return 0;
+    }
+    if (mean_cmd->parsed()) {
+      mo.tolerance = mean_tolerance;
+      std::ios::sync_with_stdio(false);
+      run_mean(mo, std::cin, stdout);
+      return 0;
+    }
+    if (align_cmd->parsed()) {
+      std::ios::sync_with_stdio(false);
+      run_align(ao, std::cin, stdout);
       return 0;
     }
     if (frames->parsed()) {

@@ -159,4 +159,9 @@ std::string exact_form(double v) {
   return (v < 0 && f->value != 0.0 ? "-" : "") + std::string(f->text);
 }
 
+double json_number(Real v) {
+  const double d = static_cast<double>(v);
+  return d == 0 ? 0.0 : d;
+}
+
 }  // namespace quatframe::tool

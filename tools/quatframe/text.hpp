@@ -58,6 +58,9 @@ std::string number(Real v);
 /// The same, appended to `out`.
 void append_number(std::string& out, Real v);
 
+/// v rounded to double for JSON output, −0 made 0.
+double json_number(Real v);
+
 /// The value of exact_form(v) as a number: v snapped to 0, ±1, ±1/2, ±√2/2 or ±√3/2 (rounded)
 /// when within 1e-13 of one, otherwise v; −0 becomes 0.
 double exact_value(double v);

@@ -34,19 +34,38 @@ long double plain_value(const T& x) {
   }
 }
 
-/// The machine epsilon of the floating-point type underneath T: T's own for float, double and
-/// long double; that of the value type for Eigen's AutoDiffScalar and ceres' Jet.
+/// The floating-point type underneath T: T itself for float, double and long double; the value
+/// type of Eigen's AutoDiffScalar (value()) and of ceres' Jet (a).
+template <typename T, typename = void>
+struct base_real {
+  using type = double;
+};
+template <typename T>
+struct base_real<T, std::enable_if_t<std::is_floating_point_v<T>>> {
+  using type = T;
+};
+template <typename T>
+struct base_real<T, std::enable_if_t<!std::is_floating_point_v<T> && has_value_member<T>::value>> {
+  using type = typename base_real<std::decay_t<decltype(std::declval<const T&>().value())>>::type;
+};
+template <typename T>
+struct base_real<T, std::enable_if_t<!std::is_floating_point_v<T> && !has_value_member<T>::value &&
+                                     has_a_member<T>::value>> {
+  using type = typename base_real<std::decay_t<decltype(std::declval<const T&>().a)>>::type;
+};
+template <typename T>
+using base_real_t = typename base_real<T>::type;
+
+/// The machine epsilon of base_real_t<T>.
 template <typename T>
 constexpr long double base_epsilon() {
-  if constexpr (std::is_floating_point_v<T>) {
-    return static_cast<long double>(std::numeric_limits<T>::epsilon());
-  } else if constexpr (has_value_member<T>::value) {
-    return base_epsilon<std::decay_t<decltype(std::declval<const T&>().value())>>();
-  } else if constexpr (has_a_member<T>::value) {
-    return base_epsilon<std::decay_t<decltype(std::declval<const T&>().a)>>();
-  } else {
-    return static_cast<long double>(std::numeric_limits<double>::epsilon());
-  }
+  return static_cast<long double>(std::numeric_limits<base_real_t<T>>::epsilon());
+}
+
+/// A long double constant as a T (rounded once to the underlying floating-point type).
+template <typename T>
+T constant(long double c) {
+  return T(static_cast<base_real_t<T>>(c));
 }
 
 /// True when x is neither NaN nor infinite (generic: inf − inf and NaN compare unequal).
