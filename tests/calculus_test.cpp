@@ -272,6 +272,7 @@ TEST(Align, CovarianceMatchesTheScatterOfNoisyEstimates) {
   const int runs = 4000;
   for (int k = 0; k < runs; ++k) {
     std::vector<V> b;
+    b.reserve(a.size());
     for (const V& x : a) b.push_back(m * x + V(noise(gen), noise(gen), noise(gen)));
     const auto r = quatframe::align_directions(a, b, w);
     const V e = so3::minus(truth, r.rotation, so3::Perturbation::left);  // in B coordinates

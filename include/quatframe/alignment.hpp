@@ -104,7 +104,7 @@ Alignment<T> align_directions(const std::vector<Vector3<T>>& a_in_A, const std::
   if (!(total > T(0))) throw Error(ErrorCode::too_few, "the weights of the directions sum to 0");
 
   const Eigen::JacobiSVD<Matrix3<T>> svd(attitude_profile, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Vector3<T> s = svd.singularValues();  // descending
+  const Vector3<T>& s = svd.singularValues();  // descending
   if (!(s(0) > T(0))) throw Error(ErrorCode::zero_norm, "every weighted direction is zero: nothing to align");
   Matrix3<T> u = svd.matrixU();
   const Matrix3<T>& v = svd.matrixV();

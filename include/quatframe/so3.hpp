@@ -301,7 +301,7 @@ Quaternion<T> exp(const Vector3<T>& phi, Perturbation form, Matrix3<T>& J_out_ph
 /// Log(q) and J = d Log(q)/dq: Jr(φ)⁻¹ in the right form, Jl(φ)⁻¹ in the left.
 template <typename T>
 Vector3<T> log(const Quaternion<T>& q, Perturbation form, Matrix3<T>& J_out_q) {
-  const Vector3<T> phi = so3::log(q);
+  Vector3<T> phi = so3::log(q);
   J_out_q = form == Perturbation::right ? right_jacobian_inverse(phi) : left_jacobian_inverse(phi);
   return phi;
 }
@@ -334,7 +334,7 @@ template <typename T>
 Vector3<T> act(const Quaternion<T>& q, const Vector3<T>& v, Perturbation form, Matrix3<T>& J_out_q,
                Matrix3<T>& J_out_v) {
   const Matrix3<T> m = matrix_from_quaternion(q);
-  const Vector3<T> out = m * v;
+  Vector3<T> out = m * v;
   J_out_q = form == Perturbation::right ? Matrix3<T>(-m * hat(v)) : Matrix3<T>(-hat(out));
   J_out_v = m;
   return out;
@@ -361,7 +361,7 @@ Quaternion<T> plus(const Quaternion<T>& x, const Vector3<T>& phi, Perturbation f
 template <typename T>
 Vector3<T> minus(const Quaternion<T>& y, const Quaternion<T>& x, Perturbation form, Matrix3<T>& J_out_y,
                  Matrix3<T>& J_out_x) {
-  const Vector3<T> d = so3::minus(y, x, form);
+  Vector3<T> d = so3::minus(y, x, form);
   if (form == Perturbation::right) {
     J_out_y = right_jacobian_inverse(d);
     J_out_x = -left_jacobian_inverse(d);

@@ -41,7 +41,7 @@ Quaternion<T> canonical(const Quaternion<T>& q) {
 /// v + 2w(u × v) + 2u × (u × v) with u the vector part: 15 multiplications, same result.
 template <typename T, typename Derived>
 Vector3<T> transform(const Quaternion<T>& q, const Eigen::MatrixBase<Derived>& v) {
-  const T w = q.w(), ux = q.x(), uy = q.y(), uz = q.z();
+  const T &w = q.w(), &ux = q.x(), &uy = q.y(), &uz = q.z();
   const T x = v(0), y = v(1), z = v(2);
   // t = 2 u × v; result = v + w t + u × t, written out so the compiler keeps it in registers.
   const T tx = T(2) * (uy * z - uz * y), ty = T(2) * (uz * x - ux * z), tz = T(2) * (ux * y - uy * x);
