@@ -377,6 +377,25 @@ TEST(Spline, UniformRotationIsReproduced) {
   }
 }
 
+TEST(Spline, IsScaleFreeInTime) {
+  // The same keys at times scaled by 1e-300 and 1e300: the same rotations at the same fractions,
+  // angular velocities scaled by the inverse (found by fuzzing: the cubic's coefficients once
+  // divided by h² and overflowed).
+  const std::vector<double> times = {0, 0.4, 1.0, 1.9};
+  const std::vector<Q> keys = {so3::exp(V(0.1, 0, 0)), so3::exp(V(0.3, 0.4, 0)), so3::exp(V(0.2, 0.9, -0.3)),
+                               so3::exp(V(-0.2, 1.1, 0.1))};
+  const quatframe::RotationSpline<double> unit(times, keys);
+  for (double scale : {1e-300, 1e300}) {
+    std::vector<double> scaled;
+    for (double t : times) scaled.push_back(t * scale);
+    const quatframe::RotationSpline<double> spline(scaled, keys);
+    for (double t : {0.0, 0.2, 0.7, 1.9}) {
+      EXPECT_TRUE(same_rotation(spline.rotation(t * scale), unit.rotation(t), 1e-14)) << scale << " " << t;
+      EXPECT_TRUE(near_mat(V(spline.angular_velocity(t * scale) * scale), unit.angular_velocity(t), 1e-13));
+    }
+  }
+}
+
 TEST(Spline, BadInputIsRejected) {
   using S = quatframe::RotationSpline<double>;
   const Q id(1, 0, 0, 0);
@@ -386,6 +405,8 @@ TEST(Spline, BadInputIsRejected) {
   EXPECT_EQ(code_of([&] { S({1, 0}, {id, id}); }), ErrorCode::not_increasing);
   EXPECT_EQ(code_of([&] { S({0, std::nan("")}, {id, id}); }), ErrorCode::non_finite);
   EXPECT_EQ(code_of([&] { S({0, 1}, {id, Q(2, 0, 0, 0)}); }), ErrorCode::not_unit);
+  // Gaps too uneven for double: 1e-320 beside 1.
+  EXPECT_EQ(code_of([&] { S({0, 1e-320, 1}, {id, id, so3::exp(V(0, 0, 1))}); }), ErrorCode::singular);
   const S spline({0, 1}, {id, so3::exp(V(0, 0, 1))});
   EXPECT_EQ(code_of([&] { (void)spline.rotation(1.5); }), ErrorCode::out_of_range);
   EXPECT_EQ(code_of([&] { (void)spline.angular_velocity(-0.1); }), ErrorCode::out_of_range);

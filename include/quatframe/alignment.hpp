@@ -45,7 +45,7 @@ Quaternion<T> minimal_rotation(const Vector3<T>& a_in_A, const Vector3<T>& b_in_
     return canonical(Quaternion<T>(T(0), axis));
   }
   const T half = atan2(s, d) / T(2);
-  return Quaternion<T>(cos(half), (sin(half) / s) * c);
+  return Quaternion<T>(cos(half), sin(half) * detail::unit_direction(c));  // c may be subnormal
 }
 
 /// The result of align_directions.

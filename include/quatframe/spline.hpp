@@ -3,7 +3,7 @@
 //
 // The construction is the one of scipy's RotationSpline (N. Mayorov, "Smooth attitude
 // interpolation", 2019): write the orientation of B in A (the conjugate of the key ^A_B qᵢ) on
-// [tᵢ, tᵢ₊₁] as Pᵢ ⊗ Exp(φ(τ)), τ = t − tᵢ, with φ a cubic in τ that starts at 0 and ends at
+// [tᵢ, tᵢ₊₁] as Pᵢ ⊗ Exp(φ(u)), u = (t − tᵢ)/hᵢ, with φ a cubic in u that starts at 0 and ends at
 // Δᵢ = Log(Pᵢ⁻¹ ⊗ Pᵢ₊₁); the angular velocity ω = Jr(φ)·φ̇ at the keys is chosen so that the
 // angular acceleration is continuous too. That is a block-tridiagonal system in the interior
 // ωₖ, linear but for a term quadratic in φ̇, solved by fixed-point iteration on that term
@@ -106,12 +106,17 @@ class RotationSpline {
     std::size_t i = static_cast<std::size_t>(it - times_.begin());
     i = i == 0 ? 0 : i - 1;
     i = std::min(i, times_.size() - 2);
-    const T tau = t - times_[i];
-    const Vector3<T>& c1 = c1_[i];
-    const Vector3<T>& c2 = c2_[i];
-    const Vector3<T>& c3 = c3_[i];
-    return Segment{i, ((c3 * tau + c2) * tau + c1) * tau, (T(3) * c3 * tau + T(2) * c2) * tau + c1,
-                   T(6) * c3 * tau + T(2) * c2};
+    const T h = times_[i + 1] - times_[i];
+    const T u = (t - times_[i]) / h;  // in [0, 1]
+    const Vector3<T>& d = delta_[i];
+    const Vector3<T>& a = start_tangent_[i];
+    const Vector3<T>& b = end_tangent_[i];
+    // Cubic Hermite in u: φ(0) = 0, φ(1) = Δ, dφ/du = h·φ̇ = A at 0 and B at 1.
+    const T u2 = u * u, u3 = u2 * u;
+    const Vector3<T> phi = (T(3) * u2 - T(2) * u3) * d + (u - T(2) * u2 + u3) * a + (u3 - u2) * b;
+    const Vector3<T> dphi = (T(6) * u - T(6) * u2) * d + (T(1) - T(4) * u + T(3) * u2) * a + (T(3) * u2 - T(2) * u) * b;
+    const Vector3<T> ddphi = (T(6) - T(12) * u) * d + (T(6) * u - T(4)) * a + (T(6) * u - T(2)) * b;
+    return Segment{i, phi, dphi / h, ddphi / (h * h)};
   }
 
   void solve() {
@@ -120,8 +125,15 @@ class RotationSpline {
     const std::size_t m = n - 1;  // segments
     std::vector<T> h(m);
     std::vector<Vector3<T>> delta(m);
+    // The system is solved on times divided by the whole span, where it is scale-free: keys
+    // 1e-300 s apart and 1e300 s apart give the same tangents A = h·φ̇ (angles).
+    const T span = times_.back() - times_.front();
     for (std::size_t i = 0; i < m; ++i) {
-      h[i] = times_[i + 1] - times_[i];
+      h[i] = (times_[i + 1] - times_[i]) / span;
+      if (!(h[i] > T(0)) || !detail::is_finite(h[i])) {
+        throw Error(ErrorCode::not_increasing, "key times " + detail::str(times_[i]) + " and " +
+                                                   detail::str(times_[i + 1]) + " are too close to tell apart");
+      }
       delta[i] = so3::log(orientation_[i].conjugate() * orientation_[i + 1]);
     }
     std::vector<Vector3<T>> omega(n);  // angular velocity at each key
@@ -154,6 +166,9 @@ class RotationSpline {
       a.setFromTriplets(entries.begin(), entries.end());
       Eigen::SparseLU<Eigen::SparseMatrix<T>> lu;
       lu.compute(a);
+      if (lu.info() != Eigen::Success) {
+        throw Error(ErrorCode::singular, "the rotation spline's system cannot be solved: key times are too unevenly spaced");
+      }
       Eigen::Matrix<T, Eigen::Dynamic, 1> fixed(unknowns), rhs(unknowns), x(unknowns);
       for (std::size_t k = 1; k + 1 < n; ++k) {
         Vector3<T> b = T(6) * delta[k - 1] / (h[k - 1] * h[k - 1]) + T(6) * delta[k] / (h[k] * h[k]);
@@ -189,19 +204,23 @@ class RotationSpline {
                     "half turn apart?");
       }
     }
-    c1_.resize(m), c2_.resize(m), c3_.resize(m);
+    delta_ = delta;
+    start_tangent_.resize(m);
+    end_tangent_.resize(m);
     for (std::size_t i = 0; i < m; ++i) {
-      const Vector3<T> a = omega[i];                  // φ̇ at the segment's start (Jr(0) = I)
-      const Vector3<T> b = jr_inv[i] * omega[i + 1];  // φ̇ at its end
-      c1_[i] = a;
-      c2_[i] = (T(3) * delta[i] - T(2) * h[i] * a - h[i] * b) / (h[i] * h[i]);
-      c3_[i] = (T(-2) * delta[i] + h[i] * a + h[i] * b) / (h[i] * h[i] * h[i]);
+      start_tangent_[i] = h[i] * omega[i];                  // h·φ̇ at the segment's start (Jr(0) = I)
+      end_tangent_[i] = h[i] * (jr_inv[i] * omega[i + 1]);  // h·φ̇ at its end
+      if (!start_tangent_[i].allFinite() || !end_tangent_[i].allFinite()) {
+        throw Error(ErrorCode::singular, "the rotation spline overflows: key times are too unevenly spaced");
+      }
     }
   }
 
   std::vector<T> times_;
   std::vector<Quaternion<T>> orientation_;  // Pᵢ = conjugate of the key ^A_B qᵢ: B's axes in A
-  std::vector<Vector3<T>> c1_, c2_, c3_;    // φ(τ) = c1·τ + c2·τ² + c3·τ³ on each segment
+  std::vector<Vector3<T>> delta_;           // Δᵢ = Log(Pᵢ⁻¹ ⊗ Pᵢ₊₁)
+  std::vector<Vector3<T>> start_tangent_;   // hᵢ·φ̇ at the start and end of each segment
+  std::vector<Vector3<T>> end_tangent_;
   int iterations_ = 0;
 };
 

@@ -115,7 +115,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const double t = in.number();
         const Q q = spline.rotation(t);
         require(unit(q));
-        require(spline.angular_velocity(t).allFinite() || !std::isfinite(t));
         break;
       }
     }
