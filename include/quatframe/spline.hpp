@@ -33,7 +33,8 @@ class RotationSpline {
   /// keys or counts that differ, Error(non_finite) for a NaN/Inf time, Error(not_increasing) for
   /// times that do not strictly increase, what check_unit_quaternion(key, tol) throws for a key,
   /// and Error(singular) if the iteration for the angular velocities does not settle (keys more
-  /// than about a half turn apart between neighbours, where Log jumps).
+  /// than about a half turn apart between neighbours, where Log jumps) or the key gaps are too
+  /// uneven for T (such as 1e-320 beside 1).
   RotationSpline(std::vector<T> times, const std::vector<Quaternion<T>>& keys, const T& tol = default_tolerance<T>())
       : times_(std::move(times)) {
     const std::size_t n = times_.size();
