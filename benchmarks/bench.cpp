@@ -111,7 +111,7 @@ template <typename T> void rotate_latency_glm(benchmark::State& s) {
 template <typename T> void quat_to_matrix_quatframe(benchmark::State& s) { const auto& P = pool<T>(); throughput(s, [&](int i) { return quatframe::matrix_from_quaternion(P.q[i]); }); }
 template <typename T> void quat_to_matrix_eigen(benchmark::State& s) { const auto& P = pool<T>(); throughput(s, [&](int i) { return P.eq[i].toRotationMatrix(); }); }
 template <typename T> void quat_to_matrix_glm(benchmark::State& s) { const auto& P = pool<T>(); throughput(s, [&](int i) { return glm::mat3_cast(P.gq[i]); }); }
-template <typename T> void matrix_to_quat_quatframe(benchmark::State& s) { const auto& P = pool<T>(); throughput(s, [&](int i) { return quatframe::detail::quaternion_from_matrix_unchecked(P.m[i]); }); }
+template <typename T> void matrix_to_quat_quatframe(benchmark::State& s) { const auto& P = pool<T>(); throughput(s, [&](int i) { return quatframe::quaternion_from_matrix_unchecked(P.m[i]); }); }
 template <typename T> void matrix_to_quat_eigen(benchmark::State& s) { const auto& P = pool<T>(); throughput(s, [&](int i) { return Eigen::Quaternion<T>(P.m[i]).coeffs(); }); }
 template <typename T> void matrix_to_quat_glm(benchmark::State& s) { const auto& P = pool<T>(); throughput(s, [&](int i) { return glm::quat_cast(P.gm[i]); }); }
 template <typename T> void axis_angle_to_quat_quatframe(benchmark::State& s) { const auto& P = pool<T>(); throughput(s, [&](int i) { return quatframe::Quaternion<T>(std::cos(P.angle[i] / 2), -std::sin(P.angle[i] / 2) * P.axis[i]); }); }

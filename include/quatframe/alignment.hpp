@@ -119,7 +119,7 @@ Alignment<T> align_directions(const std::vector<Vector3<T>>& a_in_A, const std::
     result.rotation = minimal_rotation(Vector3<T>(v.col(0)), Vector3<T>(u.col(0)));
   } else {
     const Matrix3<T> m = u * v.transpose();
-    result.rotation = canonical(detail::quaternion_from_matrix_unchecked(m)).normalized();
+    result.rotation = canonical(quaternion_from_matrix_unchecked(m)).normalized();
     // Hessian = U diag(s2 + d s3, s1 + d s3, s1 + s2) Uᵀ in B coordinates.
     const Vector3<T> curvature(second, s(0) + d * s(2), s(0) + s(1));
     result.covariance = u * curvature.cwiseInverse().asDiagonal() * u.transpose();

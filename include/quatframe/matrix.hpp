@@ -58,33 +58,34 @@ void check_rotation_matrix(const Matrix3<T>& m, const T& tol = default_tolerance
   }
 }
 
-namespace detail {
 /// Shepperd's method (J. Guidance and Control 1(3), 1978): the quaternion of a rotation matrix
-/// from the largest of w², x², y², z², so no square root is taken of a small difference and
-/// the result stays exact near 180°. No validation; the result is normalised, sign free.
+/// m = ^A_B M, from the largest of w², x², y², z², so no square root is taken of a small
+/// difference and the result stays exact near 180°. The hot path: validates nothing and does not
+/// normalise — for an orthonormal m the result is unit to a few ε; sign free. One square root
+/// and one division.
 template <typename T>
 Quaternion<T> quaternion_from_matrix_unchecked(const Matrix3<T>& m) {
   using std::sqrt;
   const T trace = m(0, 0) + m(1, 1) + m(2, 2);
-  Quaternion<T> q;
   if (trace >= m(0, 0) && trace >= m(1, 1) && trace >= m(2, 2)) {
-    const T s = sqrt(T(1) + trace) * T(2);  // 4w
-    q = Quaternion<T>(s / T(4), (m(2, 1) - m(1, 2)) / s, (m(0, 2) - m(2, 0)) / s, (m(1, 0) - m(0, 1)) / s);
-  } else if (m(0, 0) >= m(1, 1) && m(0, 0) >= m(2, 2)) {
-    const T s = sqrt(T(1) + m(0, 0) - m(1, 1) - m(2, 2)) * T(2);  // 4x
-    q = Quaternion<T>((m(2, 1) - m(1, 2)) / s, s / T(4), (m(0, 1) + m(1, 0)) / s, (m(0, 2) + m(2, 0)) / s);
-  } else if (m(1, 1) >= m(2, 2)) {
-    const T s = sqrt(T(1) - m(0, 0) + m(1, 1) - m(2, 2)) * T(2);  // 4y
-    q = Quaternion<T>((m(0, 2) - m(2, 0)) / s, (m(0, 1) + m(1, 0)) / s, s / T(4), (m(1, 2) + m(2, 1)) / s);
-  } else {
-    const T s = sqrt(T(1) - m(0, 0) - m(1, 1) + m(2, 2)) * T(2);  // 4z
-    q = Quaternion<T>((m(1, 0) - m(0, 1)) / s, (m(0, 2) + m(2, 0)) / s, (m(1, 2) + m(2, 1)) / s, s / T(4));
+    const T r = sqrt(T(1) + trace);  // 2|w|
+    const T k = T(0.5) / r;
+    return Quaternion<T>(T(0.5) * r, (m(2, 1) - m(1, 2)) * k, (m(0, 2) - m(2, 0)) * k, (m(1, 0) - m(0, 1)) * k);
   }
-  // Unit already for an orthonormal m; one rescale absorbs the rounding and any deviation
-  // inside the tolerance (s ≥ 1 here, so no division by a small number).
-  return (T(1) / q.norm()) * q;
+  if (m(0, 0) >= m(1, 1) && m(0, 0) >= m(2, 2)) {
+    const T r = sqrt(T(1) + m(0, 0) - m(1, 1) - m(2, 2));  // 2|x|
+    const T k = T(0.5) / r;
+    return Quaternion<T>((m(2, 1) - m(1, 2)) * k, T(0.5) * r, (m(0, 1) + m(1, 0)) * k, (m(0, 2) + m(2, 0)) * k);
+  }
+  if (m(1, 1) >= m(2, 2)) {
+    const T r = sqrt(T(1) - m(0, 0) + m(1, 1) - m(2, 2));  // 2|y|
+    const T k = T(0.5) / r;
+    return Quaternion<T>((m(0, 2) - m(2, 0)) * k, (m(0, 1) + m(1, 0)) * k, T(0.5) * r, (m(1, 2) + m(2, 1)) * k);
+  }
+  const T r = sqrt(T(1) - m(0, 0) - m(1, 1) + m(2, 2));  // 2|z|
+  const T k = T(0.5) / r;
+  return Quaternion<T>((m(1, 0) - m(0, 1)) * k, (m(0, 2) + m(2, 0)) * k, (m(1, 2) + m(2, 1)) * k, T(0.5) * r);
 }
-}  // namespace detail
 
 /// ^A_B q from ^A_B M (the inverse of matrix_from_quaternion), canonical sign (w ≥ 0).
 /// Validates m with check_rotation_matrix(m, tol) first and throws what it throws. An input
@@ -93,7 +94,10 @@ Quaternion<T> quaternion_from_matrix_unchecked(const Matrix3<T>& m) {
 template <typename T>
 Quaternion<T> quaternion_from_matrix(const Matrix3<T>& m, const T& tol = default_tolerance<T>()) {
   check_rotation_matrix(m, tol);
-  return canonical(detail::quaternion_from_matrix_unchecked(m));
+  // One rescale absorbs the rounding and any deviation inside the tolerance (the largest
+  // component is ≥ 1/2 here, so no division by a small number).
+  const Quaternion<T> q = quaternion_from_matrix_unchecked(m);
+  return canonical((T(1) / q.norm()) * q);
 }
 
 }  // namespace quatframe
