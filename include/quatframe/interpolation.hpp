@@ -10,30 +10,34 @@ namespace quatframe {
 
 /// Spherical linear interpolation from unit q0 (s = 0) to unit q1 (s = 1) along the shorter
 /// arc (q1 is negated when q0·q1 < 0), at constant angular rate: q0 ⊗ exp(s · log(q0* ⊗ q1)).
-/// With d = q0* ⊗ q1 = (cos α, sin α · n), α = atan2(‖v‖, w) ∈ [0, π/2], the result is
-/// q0 ⊗ (cos sα, (sin sα / ‖v‖) · v): no 0/0 when q0 and q1 are nearly equal (where the textbook
-/// sin((1−s)Ω)/sin Ω divides 0 by 0; here sin(sα)/‖v‖ → s/w) nor when they are nearly opposite
+/// Evaluated as sin((1−s)θ)/sin θ · q0 + sin(sθ)/sin θ · q1 with the angle θ between the two as
+/// 4-vectors taken from θ/2 = atan(‖q1 − q0‖ / ‖q1 + q0‖) (and sin θ from the same two norms),
+/// never from acos of the dot product: exact when q0 and q1 are nearly equal (θ keeps its
+/// relative precision, and the weights tend to 1 − s and s) and when they are nearly opposite
 /// (nearly equal after the sign flip). s outside [0, 1] extrapolates along the same geodesic.
 /// Inputs are not checked; the result is unit to a few ε.
 template <typename T>
 Quaternion<T> slerp(const Quaternion<T>& q0, const Quaternion<T>& q1, const T& s) {
-  using std::atan2;
-  using std::cos;
+  using std::atan;
   using std::sin;
   using std::sqrt;
   const T dot = q0.w() * q1.w() + q0.x() * q1.x() + q0.y() * q1.y() + q0.z() * q1.z();
-  const Quaternion<T> target = dot < T(0) ? -q1 : q1;
-  const Quaternion<T> d = q0.conjugate() * target;  // the turn from q0 to q1, w ≥ 0
-  const Vector3<T> v = d.vec();
-  const T n2 = v.squaredNorm();
-  // ‖v‖ plainly, unless its square under- or overflowed (components below ~1e-154).
-  const T sin_alpha = n2 > (std::numeric_limits<T>::min)() / Eigen::NumTraits<T>::epsilon() ? sqrt(n2)
-                                                                                              : detail::safe_norm(v);
-  if (sin_alpha == T(0)) {
-    return q0;
-  }
-  const T angle = s * atan2(sin_alpha, d.w());
-  return q0 * Quaternion<T>(cos(angle), (sin(angle) / sin_alpha) * v);
+  const Vector4<T> a = q0.wxyz();
+  const Vector4<T> b = dot < T(0) ? Vector4<T>(-q1.wxyz()) : q1.wxyz();
+  const Vector4<T> difference = b - a;
+  const T d2 = difference.squaredNorm();
+  const T s2 = (b + a).squaredNorm();
+  if (d2 == T(0) && difference.isZero(0)) return q0;
+  // ‖b − a‖ plainly, unless its square underflowed (components below ~1e-154).
+  const T dn = d2 > (std::numeric_limits<T>::min)() / Eigen::NumTraits<T>::epsilon() ? sqrt(d2)
+                                                                                       : detail::safe_norm(difference);
+  const T sn = sqrt(s2);
+  const T theta = T(2) * atan(dn / sn);  // θ/2 ∈ [0, π/4]: sn ≥ dn after the sign flip
+  // sin θ = 2 sin(θ/2) cos(θ/2) = 2·dn·sn / (dn² + sn²).
+  const T inv_sin = (dn * dn + s2) / (T(2) * dn * sn);
+  const T wa = sin((T(1) - s) * theta) * inv_sin;
+  const T wb = sin(s * theta) * inv_sin;
+  return Quaternion<T>::from_wxyz(wa * a + wb * b);
 }
 
 /// Normalised linear interpolation along the shorter arc: (1−s)·q0 + s·q1, normalised. Cheaper
