@@ -77,10 +77,7 @@ template <typename T>
 void quaternions_from_euler(const T* angles, T* q_wxyz, std::size_t n, EulerSequence sequence,
                             EulerFrame frame) noexcept {
   for (std::size_t i = 0; i < n; ++i) {
-    const Quaternion<T> a1 = detail::elementary_active(sequence.axis(0), angles[3 * i]);
-    const Quaternion<T> a2 = detail::elementary_active(sequence.axis(1), angles[3 * i + 1]);
-    const Quaternion<T> a3 = detail::elementary_active(sequence.axis(2), angles[3 * i + 2]);
-    const Quaternion<T> q = (frame == EulerFrame::intrinsic ? a1 * a2 * a3 : a3 * a2 * a1).conjugate();
+    const Quaternion<T> q = detail::quaternion_from_euler_unchecked(angles + 3 * i, sequence, frame);
     q_wxyz[4 * i] = q.w();
     q_wxyz[4 * i + 1] = q.x();
     q_wxyz[4 * i + 2] = q.y();

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -104,6 +105,38 @@ T wrap_pi(T a) {
 }
 }  // namespace detail
 
+namespace detail {
+/// quaternion_from_euler without the finiteness check (the batch kernel's inner step).
+template <typename T>
+EIGEN_ALWAYS_INLINE Quaternion<T> quaternion_from_euler_unchecked(const T* angles, EulerSequence sequence,
+                                                                   EulerFrame frame) {
+  using std::cos;
+  using std::sin;
+  // The active quaternion of ^B_A M is e₀ ⊗ e₁ ⊗ e₂ (intrinsic; extrinsic: e₂ ⊗ e₁ ⊗ e₀) with
+  // eᵢ = (cos αᵢ/2, sin αᵢ/2 · axisᵢ); the frame rotation ^A_B q is its conjugate. Written out
+  // for the sparse factors instead of two general products.
+  const bool intrinsic = frame == EulerFrame::intrinsic;
+  const int first = intrinsic ? 0 : 2, last = intrinsic ? 2 : 0;
+  const int a = sequence.axis(first), b = sequence.axis(1), c = sequence.axis(last);
+  const T ha = angles[first] / T(2), hb = angles[1] / T(2), hc = angles[last] / T(2);
+  const T ca = cos(ha), sa = sin(ha), cb = cos(hb), sb = sin(hb), cc = cos(hc), sc = sin(hc);
+  // p = (ca + sa·e_a) ⊗ (cb + sb·e_b), a ≠ b: e_a ⊗ e_b = ±e_k, + when b follows a in x y z.
+  const T pw = ca * cb;
+  T pv[3] = {T(0), T(0), T(0)};
+  pv[a] = sa * cb;
+  pv[b] = ca * sb;
+  pv[3 - a - b] = (b == (a + 1) % 3) ? sa * sb : -(sa * sb);
+  // r = p ⊗ (cc + sc·e_c) = (pw·cc − p_c·sc, cc·pv + sc·pw·e_c + sc·(pv × e_c)).
+  const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+  T rv[3] = {T(0), T(0), T(0)};
+  rv[c] = cc * pv[c] + sc * pw;
+  rv[c1] = cc * pv[c1] + sc * pv[c2];
+  rv[c2] = cc * pv[c2] - sc * pv[c1];
+  const T rw = pw * cc - pv[c] * sc;
+  return Quaternion<T>(rw, -rv[0], -rv[1], -rv[2]);
+}
+}  // namespace detail
+
 /// ^A_B q for B obtained from A by the turns angles(0), angles(1), angles(2) (radians) about
 /// the axes of `sequence`, in that order, each about the moving frame's axis (intrinsic) or
 /// the fixed frame A's axis (extrinsic). With R_i the usual right-handed elementary matrices:
@@ -114,12 +147,7 @@ T wrap_pi(T a) {
 template <typename T>
 Quaternion<T> quaternion_from_euler(const Vector3<T>& angles, EulerSequence sequence, EulerFrame frame) {
   detail::require_finite("Euler angles", angles(0), angles(1), angles(2));
-  const Quaternion<T> q1 = detail::elementary_active(sequence.axis(0), angles(0));
-  const Quaternion<T> q2 = detail::elementary_active(sequence.axis(1), angles(1));
-  const Quaternion<T> q3 = detail::elementary_active(sequence.axis(2), angles(2));
-  // Active quaternion of ^B_A M; the frame rotation ^A_B q is its conjugate.
-  const Quaternion<T> active = frame == EulerFrame::intrinsic ? q1 * q2 * q3 : q3 * q2 * q1;
-  return active.conjugate();
+  return detail::quaternion_from_euler_unchecked(angles.data(), sequence, frame);
 }
 
 /// The Euler angles of a unit ^A_B q (not checked) for `sequence` and `frame`, such that
@@ -153,8 +181,11 @@ EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence s
   } else {
     a = qw - qv(j), b = qv(i) + qv(k) * s, c = qv(j) + qw, d = qv(k) * s - qv(i);
   }
-  const T ab = detail::safe_norm(Eigen::Matrix<T, 2, 1>(a, b));
-  const T cd = detail::safe_norm(Eigen::Matrix<T, 2, 1>(c, d));
+  // ‖(a, b)‖, ‖(c, d)‖ plainly (they are at most 2 for a unit q), unless a square underflowed.
+  const T tiny = (std::numeric_limits<T>::min)() / Eigen::NumTraits<T>::epsilon();
+  const T ab2 = a * a + b * b, cd2 = c * c + d * d;
+  const T ab = ab2 > tiny ? sqrt(ab2) : detail::safe_norm(Eigen::Matrix<T, 2, 1>(a, b));
+  const T cd = cd2 > tiny ? sqrt(cd2) : detail::safe_norm(Eigen::Matrix<T, 2, 1>(c, d));
   const T half_sum = atan2(b, a);
   const T half_diff = atan2(d, c);
 
