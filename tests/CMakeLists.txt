@@ -26,6 +26,17 @@ target_compile_options(quatframe_tests PRIVATE ${QUATFRAME_WARNINGS})
 include(GoogleTest)
 gtest_discover_tests(quatframe_tests DISCOVERY_TIMEOUT 60)
 
+# The batch kernels again, built with AVX so that their streaming-store paths run too (only where
+# this machine has AVX; the main test binary is built for the baseline x86-64).
+include(CheckCXXSourceRuns)
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx\") ? 0 : 1; }" QUATFRAME_HOST_HAS_AVX)
+if(QUATFRAME_HOST_HAS_AVX)
+  add_executable(quatframe_batch_avx_tests batch_test.cpp)
+  target_link_libraries(quatframe_batch_avx_tests PRIVATE quatframe::quatframe GTest::gtest GTest::gtest_main)
+  target_compile_options(quatframe_batch_avx_tests PRIVATE ${QUATFRAME_WARNINGS} -mavx)
+  gtest_discover_tests(quatframe_batch_avx_tests TEST_PREFIX avx. DISCOVERY_TIMEOUT 60)
+endif()
+
 # Compile-only checks: programs that must compile, and programs that must NOT (with the reason).
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 set(_static_flags -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include -I${_eigen_inc})

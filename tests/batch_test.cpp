@@ -1,5 +1,6 @@
 // Batch kernels agree with the one-at-a-time functions (which the other tests check against
 // independent references), in every layout.
+#include <cmath>
 #include <limits>
 #include <random>
 #include <vector>
@@ -35,6 +36,60 @@ TEST(Batch, OneRotationAoSAndSoA) {
   // in place
   quatframe::transform_vectors(q, aos.data(), aos.data(), count);
   EXPECT_EQ(aos, out);
+}
+
+TEST(Batch, OutOfCacheBatchesMatchTheScalarFunctions) {
+  // Above 8 MiB of output the AoS kernels stream their stores (when built with AVX, as
+  // quatframe_batch_avx_tests is): the head, the 96-byte blocks and the tail must all be right,
+  // for both scalars, at any alignment of the output.
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> n;
+  const Q q = quatframe::random_rotation(rng);
+  const std::size_t count = 800'003;
+  std::vector<double> in(3 * count), qs(4 * count);
+  for (auto& v : in) v = n(rng);
+  for (std::size_t i = 0; i < count; ++i) {
+    const Q r = i % 7 == 0 ? q : quatframe::random_rotation(rng);
+    for (int k = 0; k < 4; ++k) qs[4 * i + k] = r.wxyz()(k);
+  }
+  for (std::size_t offset : {0, 1, 3}) {  // output starting 0, 8 or 24 bytes into a 32-byte line
+    std::vector<double> buffer(3 * count + 4);
+    double* out = buffer.data() + offset;
+    quatframe::transform_vectors(q, in.data(), out, count);
+    std::vector<double> each(3 * count + 4);
+    quatframe::transform_vectors(qs.data(), in.data(), each.data() + offset, count);
+    for (std::size_t i : {std::size_t(0), std::size_t(1), std::size_t(2), std::size_t(5), std::size_t(77777), count - 2,
+                          count - 1}) {
+      const V v(in[3 * i], in[3 * i + 1], in[3 * i + 2]);
+      const V want = quatframe::transform(q, v);
+      EXPECT_TRUE(qf_test::near_mat(V(out[3 * i], out[3 * i + 1], out[3 * i + 2]), want, 16 * eps * (1 + want.norm())))
+          << i;
+      const Q r = Q(qs[4 * i], qs[4 * i + 1], qs[4 * i + 2], qs[4 * i + 3]);
+      const double* e = each.data() + offset + 3 * i;
+      EXPECT_TRUE(qf_test::near_mat(V(e[0], e[1], e[2]), quatframe::transform(r, v), 16 * eps * (1 + v.norm()))) << i;
+    }
+    // Every vector, cheaply: the one-rotation result equals the per-vector one where q[i] = q.
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < count; i += 7) {
+      for (int k = 0; k < 3; ++k) {
+        if (std::abs(out[3 * i + k] - each[offset + 3 * i + k]) > 16 * eps * 8) ++mismatches;
+      }
+    }
+    EXPECT_EQ(mismatches, 0u) << "offset " << offset;
+    // The bytes around the output are untouched.
+    if (offset > 0) {
+      EXPECT_EQ(buffer[offset - 1], 0.0);
+    }
+    EXPECT_EQ(buffer[offset + 3 * count], 0.0);
+  }
+  // float: 8 vectors per block.
+  std::vector<float> inf(in.begin(), in.end()), outf(3 * count);
+  const quatframe::Quaternion<float> qf = q.cast<float>();
+  quatframe::transform_vectors(qf, inf.data(), outf.data(), count);
+  for (std::size_t i = 0; i < count; i += 9973) {
+    const Eigen::Vector3f want = quatframe::transform(qf, Eigen::Vector3f(inf[3 * i], inf[3 * i + 1], inf[3 * i + 2]));
+    EXPECT_TRUE(qf_test::near_mat(Eigen::Vector3f(outf[3 * i], outf[3 * i + 1], outf[3 * i + 2]), want, 1e-5)) << i;
+  }
 }
 
 TEST(Batch, PerVectorRotationsAndEuler) {

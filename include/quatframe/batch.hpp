@@ -6,25 +6,117 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <type_traits>
+
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
 
 #include "euler.hpp"
 #include "matrix.hpp"
 
 namespace quatframe {
 
-/// out[i] = ^A_B q · in[i] for n AoS vectors (coordinates in A → in B), through the matrix of q,
-/// computed once. `in` and `out` may be the same array.
+namespace detail {
+
+/// Out-of-cache batches: above this many output bytes the AoS kernels write with non-temporal
+/// (streaming) stores, which skip the read-for-ownership of each output cache line; at N = 1e7
+/// on this project's machine that lifted the one-rotation batch from 80 % of memcpy to above it
+/// (docs/performance.md).
+constexpr std::size_t streaming_bytes = std::size_t(8) << 20;
+
 template <typename T>
-void transform_vectors(const Quaternion<T>& q_A_B, const T* in_xyz, T* out_xyz, std::size_t n) noexcept {
-  const Matrix3<T> m = matrix_from_quaternion(q_A_B);
+void rotate_aos(const Matrix3<T>& m, const T* in_xyz, T* out_xyz, std::size_t begin, std::size_t end) noexcept {
   const T m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2), m20 = m(2, 0),
           m21 = m(2, 1), m22 = m(2, 2);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     const T x = in_xyz[3 * i], y = in_xyz[3 * i + 1], z = in_xyz[3 * i + 2];
     out_xyz[3 * i] = m00 * x + m01 * y + m02 * z;
     out_xyz[3 * i + 1] = m10 * x + m11 * y + m12 * z;
     out_xyz[3 * i + 2] = m20 * x + m21 * y + m22 * z;
   }
+}
+
+/// q[i] ⊗ in[i] ⊗ q[i]* for i in [begin, end): v + 2w(u × v) + 2u × (u × v).
+template <typename T>
+void rotate_each_aos(const T* q_wxyz, const T* in_xyz, T* out_xyz, std::size_t begin, std::size_t end) noexcept {
+  for (std::size_t i = begin; i < end; ++i) {
+    const T w = q_wxyz[4 * i], ux = q_wxyz[4 * i + 1], uy = q_wxyz[4 * i + 2], uz = q_wxyz[4 * i + 3];
+    const T x = in_xyz[3 * i], y = in_xyz[3 * i + 1], z = in_xyz[3 * i + 2];
+    const T tx = T(2) * (uy * z - uz * y), ty = T(2) * (uz * x - ux * z), tz = T(2) * (ux * y - uy * x);
+    out_xyz[3 * i] = x + w * tx + (uy * tz - uz * ty);
+    out_xyz[3 * i + 1] = y + w * ty + (uz * tx - ux * tz);
+    out_xyz[3 * i + 2] = z + w * tz + (ux * ty - uy * tx);
+  }
+}
+
+#if defined(__AVX__)
+/// Vectors per 96-byte block: 4 double or 8 float 3-vectors, three 32-byte stores.
+template <typename T>
+constexpr std::size_t streaming_block = 96 / (3 * sizeof(T));
+
+/// How many leading vectors to write plainly before out_xyz + 3·head is 32-byte aligned; n if it
+/// never is (out_xyz not aligned to its scalar, or too short).
+template <typename T>
+std::size_t streaming_head(const T* out_xyz, std::size_t n) noexcept {
+  const auto address = reinterpret_cast<std::uintptr_t>(out_xyz);
+  if (address % sizeof(T) != 0) return n;
+  std::size_t head = 0;
+  while (head < n && (address + 3 * sizeof(T) * head) % 32 != 0) ++head;
+  return head;
+}
+
+/// Streams one 96-byte block from an aligned buffer to a 32-byte aligned destination.
+template <typename T>
+void stream_block(T* dst, const T* buffer) noexcept {
+  if constexpr (std::is_same_v<T, double>) {
+    _mm256_stream_pd(dst, _mm256_load_pd(buffer));
+    _mm256_stream_pd(dst + 4, _mm256_load_pd(buffer + 4));
+    _mm256_stream_pd(dst + 8, _mm256_load_pd(buffer + 8));
+  } else {
+    static_assert(std::is_same_v<T, float>);
+    _mm256_stream_ps(dst, _mm256_load_ps(buffer));
+    _mm256_stream_ps(dst + 8, _mm256_load_ps(buffer + 8));
+    _mm256_stream_ps(dst + 16, _mm256_load_ps(buffer + 16));
+  }
+}
+#endif
+
+}  // namespace detail
+
+/// out[i] = ^A_B q · in[i] for n AoS vectors (coordinates in A → in B), through the matrix of q,
+/// computed once. `in` and `out` may be the same array. With AVX, float or double, and more than
+/// 8 MiB of output, the output is written with streaming stores (it would not stay in cache).
+template <typename T>
+void transform_vectors(const Quaternion<T>& q_A_B, const T* in_xyz, T* out_xyz, std::size_t n) noexcept {
+  const Matrix3<T> m = matrix_from_quaternion(q_A_B);
+#if defined(__AVX__)
+  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
+    const std::size_t head = detail::streaming_head(out_xyz, n);
+    if (3 * sizeof(T) * n >= detail::streaming_bytes && head < n) {
+      detail::rotate_aos(m, in_xyz, out_xyz, 0, head);
+      const T m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2),
+              m20 = m(2, 0), m21 = m(2, 1), m22 = m(2, 2);
+      constexpr std::size_t per_block = detail::streaming_block<T>;
+      alignas(32) T buffer[3 * per_block];
+      std::size_t i = head;
+      for (; i + per_block <= n; i += per_block) {
+        for (std::size_t k = 0; k < per_block; ++k) {
+          const T x = in_xyz[3 * (i + k)], y = in_xyz[3 * (i + k) + 1], z = in_xyz[3 * (i + k) + 2];
+          buffer[3 * k] = m00 * x + m01 * y + m02 * z;
+          buffer[3 * k + 1] = m10 * x + m11 * y + m12 * z;
+          buffer[3 * k + 2] = m20 * x + m21 * y + m22 * z;
+        }
+        detail::stream_block(out_xyz + 3 * i, buffer);
+      }
+      _mm_sfence();  // streaming stores are weakly ordered: make them visible before returning
+      detail::rotate_aos(m, in_xyz, out_xyz, i, n);
+      return;
+    }
+  }
+#endif
+  detail::rotate_aos(m, in_xyz, out_xyz, 0, n);
 }
 
 /// The same for SoA vectors: (x[i], y[i], z[i]) → (ox[i], oy[i], oz[i]).
@@ -43,17 +135,30 @@ void transform_vectors(const Quaternion<T>& q_A_B, const T* x, const T* y, const
 }
 
 /// out[i] = q[i] ⊗ in[i] ⊗ q[i]* for n AoS vectors, each with its own unit quaternion (`q_wxyz`
-/// holds 4n scalars, scalar first): v + 2w(u × v) + 2u × (u × v).
+/// holds 4n scalars, scalar first): v + 2w(u × v) + 2u × (u × v). Streaming stores above 8 MiB of
+/// output, as for one rotation.
 template <typename T>
 void transform_vectors(const T* q_wxyz, const T* in_xyz, T* out_xyz, std::size_t n) noexcept {
-  for (std::size_t i = 0; i < n; ++i) {
-    const T w = q_wxyz[4 * i], ux = q_wxyz[4 * i + 1], uy = q_wxyz[4 * i + 2], uz = q_wxyz[4 * i + 3];
-    const T x = in_xyz[3 * i], y = in_xyz[3 * i + 1], z = in_xyz[3 * i + 2];
-    const T tx = T(2) * (uy * z - uz * y), ty = T(2) * (uz * x - ux * z), tz = T(2) * (ux * y - uy * x);
-    out_xyz[3 * i] = x + w * tx + (uy * tz - uz * ty);
-    out_xyz[3 * i + 1] = y + w * ty + (uz * tx - ux * tz);
-    out_xyz[3 * i + 2] = z + w * tz + (ux * ty - uy * tx);
+#if defined(__AVX__)
+  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
+    const std::size_t head = detail::streaming_head(out_xyz, n);
+    if (3 * sizeof(T) * n >= detail::streaming_bytes && head < n) {
+      detail::rotate_each_aos(q_wxyz, in_xyz, out_xyz, 0, head);
+      constexpr std::size_t per_block = detail::streaming_block<T>;
+      alignas(32) T buffer[3 * per_block];
+      std::size_t i = head;
+      for (; i + per_block <= n; i += per_block) {
+        // The block's vectors into the buffer (its indices shifted so that vector i lands at 0).
+        detail::rotate_each_aos(q_wxyz + 4 * i, in_xyz + 3 * i, buffer, 0, per_block);
+        detail::stream_block(out_xyz + 3 * i, buffer);
+      }
+      _mm_sfence();
+      detail::rotate_each_aos(q_wxyz, in_xyz, out_xyz, i, n);
+      return;
+    }
   }
+#endif
+  detail::rotate_each_aos(q_wxyz, in_xyz, out_xyz, 0, n);
 }
 
 /// Euler angles (3n, in sequence order) of n unit quaternions ^A_B q (4n, scalar first); see
