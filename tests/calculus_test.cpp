@@ -387,6 +387,7 @@ TEST(Spline, IsScaleFreeInTime) {
   const quatframe::RotationSpline<double> unit(times, keys);
   for (double scale : {1e-300, 1e300}) {
     std::vector<double> scaled;
+    scaled.reserve(times.size());
     for (double t : times) scaled.push_back(t * scale);
     const quatframe::RotationSpline<double> spline(scaled, keys);
     for (double t : {0.0, 0.2, 0.7, 1.9}) {

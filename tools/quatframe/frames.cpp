@@ -22,9 +22,7 @@ constexpr Real kPi = 3.141592653589793238462643383279502884L;
 Real angle_out(const FramesOptions& o, Real radians) { return o.degrees ? radians * (180 / kPi) : radians; }
 
 std::vector<double> clean(const V& v) {
-  std::vector<double> out;
-  for (int i = 0; i < 3; ++i) out.push_back(json_number(v(i)));
-  return out;
+  return {json_number(v(0)), json_number(v(1)), json_number(v(2))};
 }
 /// Text of a 3-vector. Components smaller than 1e-15 of its largest are rounding residue of the
 /// rotation (a 90° turn leaves 2.2e-16 where the answer is 0) and print as 0; --json keeps them.
