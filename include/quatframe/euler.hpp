@@ -84,17 +84,6 @@ struct EulerAngles {
 };
 
 namespace detail {
-/// The active quaternion (cos θ/2, sin θ/2 · e_axis) of a turn by θ about a basis axis.
-template <typename T>
-Quaternion<T> elementary_active(int axis, const T& angle) {
-  using std::cos;
-  using std::sin;
-  const T half = angle / T(2);
-  Vector3<T> v = Vector3<T>::Zero();
-  v(axis) = sin(half);
-  return Quaternion<T>(cos(half), v);
-}
-
 /// Wraps an angle in [−3π, 3π] into (−π, π].
 template <typename T>
 T wrap_pi(T a) {

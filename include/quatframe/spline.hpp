@@ -125,7 +125,8 @@ class RotationSpline {
     const std::size_t n = times_.size();
     const std::size_t m = n - 1;  // segments
     std::vector<T> h(m);
-    std::vector<Vector3<T>> delta(m);
+    std::vector<Vector3<T>>& delta = delta_;
+    delta.resize(m);
     // The system is solved on times divided by the whole span, where it is scale-free: keys
     // 1e-300 s apart and 1e300 s apart give the same tangents A = h·φ̇ (angles).
     const T span = times_.back() - times_.front();
@@ -205,7 +206,6 @@ class RotationSpline {
                     "half turn apart?");
       }
     }
-    delta_ = delta;
     start_tangent_.resize(m);
     end_tangent_.resize(m);
     for (std::size_t i = 0; i < m; ++i) {
