@@ -84,6 +84,11 @@ cli_test(bad_count RC nonzero ERR "expected 9 values for matrix" ARGS convert --
 cli_test(bad_nan RC nonzero ERR "^quatframe: value 2 'nan' is not finite\n$" ARGS convert --from quat --to quat 1 nan 0 0)
 cli_test(bad_inf RC nonzero ERR "value 4 'inf' is not finite" ARGS convert --from axis-angle --to quat 1 0 0 inf)
 cli_test(bad_huge RC nonzero ERR "value 1 '1e99999' is out of range" ARGS convert --from rotvec --to quat 1e99999 0 0)
+# Each word is read by one from_chars call from the line; it must end at a separator, '#' or the line's end.
+cli_test(bad_plus_minus RC nonzero ERR "^quatframe: value 2 '\\+-1' is not a number\n$" ARGS convert --from quat --to quat -- 0 +-1 0 0)
+cli_test(bad_trailing RC nonzero ERR "^quatframe: value 1 '1e999x' is not a number\n$" ARGS convert --from rotvec --to quat 1e999x 0 0)
+cli_test(bad_glued RC nonzero ERR "^quatframe: value 1 '0.5.5' is not a number\n$" ARGS convert --from rotvec --to quat 0.5.5 0 0)
+cli_test(plus_and_commas RC 0 OUT "^1 0 0 0\n$" ARGS convert --from quat --to quat -- +1 0,0 0)
 cli_test(bad_zero_quat RC nonzero ERR "^quatframe: quaternion is zero" ARGS convert --from quat --to matrix 0 0 0 0)
 cli_test(bad_nonunit_quat RC nonzero ERR "^quatframe: quaternion norm is 2, not 1" ARGS convert --from quat --to matrix 2 0 0 0)
 cli_test(bad_seed_matrix RC nonzero ERR "^quatframe: matrix has determinant -1: a reflection, not a rotation\n$"

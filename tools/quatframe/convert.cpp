@@ -105,93 +105,118 @@ std::vector<double> doubles(std::initializer_list<T> values) {
 }
 
 template <typename T>
-std::string text_line(std::initializer_list<T> values) {
-  std::string out;
-  out.reserve(24 * values.size());
+void append_line(std::string& out, std::initializer_list<T> values) {
   bool first = true;
   for (T v : values) {
     if (!first) out += ' ';
     first = false;
     append_number(out, static_cast<Real>(v));
   }
-  return out;
 }
 
+/// Appends the output line for ^A_B q (no newline) to `out`.
 template <typename T>
-std::string write_rotation(const ConvertOptions& o, const Quaternion<T>& q_in) {
+void write_rotation(const ConvertOptions& o, const Quaternion<T>& q_in, std::string& out) {
   using Q = Quaternion<T>;
   using V = Vector3<T>;
   using M = Matrix3<T>;
   const Q q = canonical(q_in);
   switch (o.to) {
     case Format::quat: {
-      const Q out = o.active ? canonical(active_from_frame(q)) : q;
-      const Vector4<T> c = o.scalar_last ? to_scalar_last(out) : out.wxyz();
+      const Q written = o.active ? canonical(active_from_frame(q)) : q;
+      const Vector4<T> c = o.scalar_last ? to_scalar_last(written) : written.wxyz();
       if (o.json) {
         nlohmann::json j{{"quat", doubles({c(0), c(1), c(2), c(3)})}};
         if (o.active || o.scalar_last) {  // say so whenever it is not the default (w x y z, frame rotation)
           j["order"] = o.scalar_last ? "xyzw" : "wxyz";
           j["active"] = o.active;
         }
-        return j.dump();
+        out += j.dump();
+        return;
       }
 
-      return text_line({c(0), c(1), c(2), c(3)});
+      append_line(out, {c(0), c(1), c(2), c(3)});
+      return;
     }
     case Format::matrix: {
       const M m = matrix_from_quaternion(q);
       if (o.json) {
-        return nlohmann::json{{"matrix",
+        out += nlohmann::json{{"matrix",
                                {doubles({m(0, 0), m(0, 1), m(0, 2)}), doubles({m(1, 0), m(1, 1), m(1, 2)}),
                                 doubles({m(2, 0), m(2, 1), m(2, 2)})}}}
             .dump();
+        return;
       }
-      return text_line({m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)});
+      append_line(out, {m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)});
+      return;
     }
     case Format::axis_angle: {
       const AxisAngle<T> aa = axis_angle_from_quaternion(q);
       const T angle = from_radians(o, aa.angle);
       if (o.json) {
-        return nlohmann::json{
+        out += nlohmann::json{
             {"axis_angle",
              {{"axis", doubles({aa.axis.x(), aa.axis.y(), aa.axis.z()})}, {"angle", doubles({angle})[0]}}}}
             .dump();
+        return;
       }
-      return text_line({aa.axis.x(), aa.axis.y(), aa.axis.z(), angle});
+      append_line(out, {aa.axis.x(), aa.axis.y(), aa.axis.z(), angle});
+      return;
     }
     case Format::rotvec: {
       const V r = rotation_vector_from_quaternion(q);
       const T x = from_radians(o, r.x()), y = from_radians(o, r.y()), z = from_radians(o, r.z());
-      if (o.json) return nlohmann::json{{"rotvec", doubles({x, y, z})}}.dump();
-      return text_line({x, y, z});
+      if (o.json) {
+        out += nlohmann::json{{"rotvec", doubles({x, y, z})}}.dump();
+        return;
+      }
+      append_line(out, {x, y, z});
+      return;
     }
     case Format::mrp: {
       const V p = mrp_from_quaternion(q);
-      if (o.json) return nlohmann::json{{"mrp", doubles({p.x(), p.y(), p.z()})}}.dump();
-      return text_line({p.x(), p.y(), p.z()});
+      if (o.json) {
+        out += nlohmann::json{{"mrp", doubles({p.x(), p.y(), p.z()})}}.dump();
+        return;
+      }
+      append_line(out, {p.x(), p.y(), p.z()});
+      return;
     }
     case Format::gibbs: {
       const V g = gibbs_from_quaternion(q);
-      if (o.json) return nlohmann::json{{"gibbs", doubles({g.x(), g.y(), g.z()})}}.dump();
-      return text_line({g.x(), g.y(), g.z()});
+      if (o.json) {
+        out += nlohmann::json{{"gibbs", doubles({g.x(), g.y(), g.z()})}}.dump();
+        return;
+      }
+      append_line(out, {g.x(), g.y(), g.z()});
+      return;
     }
     case Format::euler: {
       const EulerAngles<T> e = euler_from_quaternion(q, *o.sequence, *o.frame);
       const T a = from_radians(o, e.angles(0)), b = from_radians(o, e.angles(1)), c = from_radians(o, e.angles(2));
       if (o.json) {
-        return nlohmann::json{{"euler",
+        out += nlohmann::json{{"euler",
                                {{"seq", o.sequence->name()},
                                 {"intrinsic", *o.frame == EulerFrame::intrinsic},
                                 {"angles", doubles({a, b, c})},
                                 {"gimbal_lock", e.gimbal_lock}}}}
             .dump();
+        return;
       }
-      std::string line = text_line({a, b, c});
-      if (e.gimbal_lock) line += "  # gimbal lock: first and third axes coincide, third angle set to 0";
-      return line;
+      append_line(out, {a, b, c});
+      if (e.gimbal_lock) out += "  # gimbal lock: first and third axes coincide, third angle set to 0";
+      return;
     }
   }
   throw InputError("unknown output format");
+}
+
+void convert_append(const ConvertOptions& options, const std::vector<Real>& values, std::string& out) {
+  if (options.fast) {
+    write_rotation<double>(options, read_rotation<double>(options, values), out);
+  } else {
+    write_rotation<Real>(options, read_rotation<Real>(options, values), out);
+  }
 }
 
 }  // namespace
@@ -220,17 +245,18 @@ void check_options(const ConvertOptions& o) {
 }
 
 std::string convert_one(const ConvertOptions& options, const std::vector<Real>& values) {
-  if (options.fast) return write_rotation<double>(options, read_rotation<double>(options, values));
-  return write_rotation<Real>(options, read_rotation<Real>(options, values));
+  std::string out;
+  convert_append(options, values, out);
+  return out;
 }
 
 std::size_t convert_stream(const ConvertOptions& options, std::istream& in, std::FILE* out) {
   std::vector<Real> values;  // reused line after line
   return stream_lines(
       in, out,
-      [&](std::string_view line) {
+      [&](std::string_view line, std::string& text) {
         parse_numbers_into(line, values);
-        return convert_one(options, values);
+        convert_append(options, values, text);
       },
       StreamErrors{options.keep_going, options.json});
 }

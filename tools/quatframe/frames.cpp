@@ -159,7 +159,8 @@ void run_frames(const FramesOptions& o, std::istream& in, std::FILE* out) {
     } else if (!o.numbers.empty()) {
       write_all(out, map_one(t, o, parse_numbers(o.numbers)) + "\n");
     } else {
-      stream_lines(in, out, [&](std::string_view line) { return map_one(t, o, parse_numbers(line)); });
+      stream_lines(in, out,
+                   [&](std::string_view line, std::string& text) { text += map_one(t, o, parse_numbers(line)); });
     }
   }
   std::fflush(out);

@@ -10,39 +10,43 @@
 namespace quatframe::tool {
 namespace {
 
-Real parse_one(std::string_view word, std::size_t position) {
-  auto label = [&] { return "value " + std::to_string(position) + " '" + std::string(word) + "'"; };
-  std::string_view digits = word;
-  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
-  // Parsed as the nearest double: libstdc++ 12's from_chars for long double goes through strtold
-  // and reads past a buffer that is not NUL-terminated (found by tests/fuzz/fuzz_numbers).
-  double v = 0;
-  const char* end = digits.data() + digits.size();
-  const auto [ptr, ec] = std::from_chars(digits.data(), end, v);
-  if (ec == std::errc::result_out_of_range) {
-    throw InputError(label() + " is out of range");
-  }
-  if (ec != std::errc() || ptr != end || digits.empty()) {
-    throw InputError(label() + " is not a number");
-  }
-  if (!std::isfinite(v)) {
-    throw InputError(label() + " is not finite");
-  }
-  return Real(v);
-}
-
 bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r' || c == '\n'; }
 
+[[noreturn]] void bad_value(std::string_view word, std::size_t position, const char* what) {
+  throw InputError("value " + std::to_string(position) + " '" + std::string(word) + "' " + what);
+}
+
+/// Appends the numbers of `line` (up to a '#') to `out`. Each word is read by one from_chars call
+/// straight from the line, as the nearest double (libstdc++ 12's from_chars for long double goes
+/// through strtold and reads past a buffer that is not NUL-terminated: found by
+/// tests/fuzz/fuzz_numbers); a word is good when from_chars ends exactly at a separator, '#' or
+/// the end of the line. The word is delimited only when it has to be quoted in an error.
 void append_numbers(std::string_view line, std::vector<Real>& out) {
-  const std::size_t hash = line.find('#');
-  if (hash != std::string_view::npos) line = line.substr(0, hash);
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && is_separator(line[i])) ++i;
-    std::size_t j = i;
-    while (j < line.size() && !is_separator(line[j])) ++j;
-    if (j > i) out.push_back(parse_one(line.substr(i, j - i), out.size() + 1));
-    i = j;
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  for (;;) {
+    while (p != end && is_separator(*p)) ++p;
+    if (p == end || *p == '#') return;
+    const char* const word = p;
+    const std::size_t position = out.size() + 1;
+    auto word_text = [&] {
+      const char* q = word;
+      while (q != end && !is_separator(*q) && *q != '#') ++q;
+      return std::string_view(word, static_cast<std::size_t>(q - word));
+    };
+    // One leading '+' is accepted ("+1"); from_chars itself takes only '-'.
+    const char* digits = *p == '+' ? p + 1 : p;
+    if (digits != end && (*digits == '+' || (digits != p && *digits == '-'))) {
+      bad_value(word_text(), position, "is not a number");
+    }
+    double v = 0;
+    const auto [stop, ec] = std::from_chars(digits, end, v);
+    const bool at_boundary = stop == end || is_separator(*stop) || *stop == '#';
+    if (ec == std::errc::result_out_of_range && at_boundary) bad_value(word_text(), position, "is out of range");
+    if (ec != std::errc() || !at_boundary) bad_value(word_text(), position, "is not a number");
+    if (!std::isfinite(v)) bad_value(word_text(), position, "is not finite");
+    out.push_back(Real(v));
+    p = stop;
   }
 }
 
@@ -85,7 +89,7 @@ void write_all(std::FILE* out, const std::string& s) {
 }
 
 std::size_t stream_lines(std::istream& in, std::FILE* out,
-                         const std::function<std::string(std::string_view)>& convert_line, StreamErrors errors) {
+                         const LineConverter& convert_line, StreamErrors errors) {
   std::size_t bad_lines = 0;
   std::string line;
   std::string buffer;
@@ -94,9 +98,15 @@ std::size_t stream_lines(std::istream& in, std::FILE* out,
   std::size_t line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
+    const std::size_t line_start = buffer.size();
     try {
-      buffer += is_blank_or_comment(line) ? line : convert_line(line);
+      if (is_blank_or_comment(line)) {
+        buffer += line;
+      } else {
+        convert_line(line, buffer);
+      }
     } catch (const std::exception& e) {
+      buffer.resize(line_start);  // drop whatever the bad line had begun to write
       const std::string message = "line " + std::to_string(line_number) + ": " + e.what();
       if (!errors.keep_going) {
         write_all(out, buffer);

@@ -41,14 +41,17 @@ struct StreamErrors {
   bool json = false;        ///< the marker is {"error": "..."} rather than "# error: ..."
 };
 
+/// Converts one input line by appending its output line (without the newline) to the string given.
+using LineConverter = std::function<void(std::string_view line, std::string& out)>;
+
 /// Streams `in` to `out` line by line: blank and comment lines pass through unchanged, every other
-/// line becomes `convert_line(line)`; one output line per input line, in constant memory. On a
+/// line becomes what `convert_line(line, out)` appends (output is buffered, 64 KiB at a time); one output line per input line, in constant memory. On a
 /// line that throws: without keep_going, everything before it is written and flushed, then
 /// InputError "line N: …" is thrown; with keep_going, its marker line is written in its place
 /// (so output lines stay aligned with input lines), the message goes to standard error, and the
 /// stream goes on. Returns the number of bad lines.
 std::size_t stream_lines(std::istream& in, std::FILE* out,
-                         const std::function<std::string(std::string_view)>& convert_line, StreamErrors errors = {});
+                         const LineConverter& convert_line, StreamErrors errors = {});
 
 /// Writes all of `s` to `out`; throws InputError when the output fails.
 void write_all(std::FILE* out, const std::string& s);
