@@ -15,6 +15,20 @@ target_include_directories(quatframe INTERFACE
 target_link_libraries(quatframe INTERFACE Eigen3::Eigen)
 target_compile_features(quatframe INTERFACE cxx_std_17)
 
+# SLEEF (libsleef-dev): vectorised atan2 for quaternion → Euler angles (detail/atan2.hpp). Linked
+# by name, so the installed target needs nothing but the library on the default linker path.
+option(QUATFRAME_USE_SLEEF "Use SLEEF's vector atan2 (libsleef-dev) for quaternion -> Euler angles" ON)
+if(QUATFRAME_USE_SLEEF)
+  find_path(QUATFRAME_SLEEF_INCLUDE_DIR sleef.h)
+  find_library(QUATFRAME_SLEEF_LIBRARY sleef)
+  if(NOT QUATFRAME_SLEEF_INCLUDE_DIR OR NOT QUATFRAME_SLEEF_LIBRARY)
+    message(FATAL_ERROR "SLEEF not found: install libsleef-dev (scripts/setup does), or configure with "
+                        "-DQUATFRAME_USE_SLEEF=OFF to use std::atan2")
+  endif()
+  target_compile_definitions(quatframe INTERFACE QUATFRAME_HAVE_SLEEF=1)
+  target_link_libraries(quatframe INTERFACE sleef)
+endif()
+
 # The frames-file loader (<quatframe/frames_file.hpp>) also needs toml++.
 find_package(tomlplusplus 3 REQUIRED)
 add_library(quatframe_frames_file INTERFACE)

@@ -26,15 +26,31 @@ target_compile_options(quatframe_tests PRIVATE ${QUATFRAME_WARNINGS})
 include(GoogleTest)
 gtest_discover_tests(quatframe_tests DISCOVERY_TIMEOUT 60)
 
-# The batch kernels again, built with AVX so that their streaming-store paths run too (only where
-# this machine has AVX; the main test binary is built for the baseline x86-64).
+# The batch kernels and the Euler conversions again, built for wider SIMD so that the code paths
+# only those targets compile run too: the AoS streaming stores (AVX) and SLEEF's 4- and 8-lane
+# atan2 (AVX2 + FMA, AVX-512). Built only where this machine has the instructions; the main test
+# binary is baseline x86-64 (SLEEF's 2-lane atan2, chosen at run time).
 include(CheckCXXSourceRuns)
 check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx\") ? 0 : 1; }" QUATFRAME_HOST_HAS_AVX)
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+  QUATFRAME_HOST_HAS_AVX2)
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx512f\") ? 0 : 1; }" QUATFRAME_HOST_HAS_AVX512)
+function(quatframe_simd_tests name flags)
+  add_executable(quatframe_${name}_tests batch_test.cpp euler_test.cpp scipy_reference_test.cpp)
+  target_link_libraries(quatframe_${name}_tests PRIVATE quatframe::quatframe GTest::gtest GTest::gtest_main
+    nlohmann_json::nlohmann_json)
+  target_compile_definitions(quatframe_${name}_tests PRIVATE QUATFRAME_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+  target_compile_options(quatframe_${name}_tests PRIVATE ${QUATFRAME_WARNINGS} ${flags})
+  gtest_discover_tests(quatframe_${name}_tests TEST_PREFIX ${name}. DISCOVERY_TIMEOUT 60)
+endfunction()
 if(QUATFRAME_HOST_HAS_AVX)
-  add_executable(quatframe_batch_avx_tests batch_test.cpp)
-  target_link_libraries(quatframe_batch_avx_tests PRIVATE quatframe::quatframe GTest::gtest GTest::gtest_main)
-  target_compile_options(quatframe_batch_avx_tests PRIVATE ${QUATFRAME_WARNINGS} -mavx)
-  gtest_discover_tests(quatframe_batch_avx_tests TEST_PREFIX avx. DISCOVERY_TIMEOUT 60)
+  quatframe_simd_tests(avx "-mavx")
+endif()
+if(QUATFRAME_HOST_HAS_AVX2)
+  quatframe_simd_tests(avx2 "-mavx2;-mfma")
+endif()
+if(QUATFRAME_HOST_HAS_AVX512)
+  quatframe_simd_tests(avx512 "-mavx512f;-mavx2;-mfma")
 endif()
 
 # Compile-only checks: programs that must compile, and programs that must NOT (with the reason).

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include <quatframe/batch.hpp>
@@ -14,6 +15,14 @@ namespace {
 using Q = quatframe::Quaternion<double>;
 using V = quatframe::Vector3<double>;
 constexpr double eps = std::numeric_limits<double>::epsilon();
+// With FMA instructions (the avx2 and avx512 test binaries) the compiler may contract a·b + c
+// differently where a function is inlined into a batch loop than where it stands alone, so a
+// batch result may differ from the one-at-a-time function by an ulp or two. Elsewhere: equal.
+#ifdef __FMA__
+constexpr double same_as_scalar = 4 * eps;
+#else
+constexpr double same_as_scalar = 0.0;
+#endif
 
 TEST(Batch, OneRotationAoSAndSoA) {
   std::mt19937_64 rng(3);
@@ -111,12 +120,51 @@ TEST(Batch, PerVectorRotationsAndEuler) {
   for (std::size_t i = 0; i < count; ++i) {
     const Q q(qs[4 * i], qs[4 * i + 1], qs[4 * i + 2], qs[4 * i + 3]);
     EXPECT_TRUE(qf_test::near_mat(V(out[3 * i], out[3 * i + 1], out[3 * i + 2]),
-                                  quatframe::transform(q, V(in[3 * i], in[3 * i + 1], in[3 * i + 2])), 0.0));
+                                  quatframe::transform(q, V(in[3 * i], in[3 * i + 1], in[3 * i + 2])),
+                                  same_as_scalar * (1 + V(in[3 * i], in[3 * i + 1], in[3 * i + 2]).norm())));
     const auto e = quatframe::euler_from_quaternion(q, seq, quatframe::EulerFrame::extrinsic);
-    EXPECT_EQ(V(angles[3 * i], angles[3 * i + 1], angles[3 * i + 2]), e.angles);
+    EXPECT_TRUE(qf_test::near_mat(V(angles[3 * i], angles[3 * i + 1], angles[3 * i + 2]), e.angles, same_as_scalar * 4));
     EXPECT_EQ(lock[i] != 0, e.gimbal_lock);
     EXPECT_TRUE(qf_test::same_rotation(Q(back[4 * i], back[4 * i + 1], back[4 * i + 2], back[4 * i + 3]), q, 8 * eps));
   }
 }
+
+// The Euler batch works in blocks of 64 bytes of quaternions (8 double, 16 float) whose atan2 go
+// to SLEEF together: every flavour, blocks and tail, gimbal locks among them, equals the scalar
+// function (whose own accuracy the other tests check).
+template <typename T>
+void check_euler_batch() {
+  using QT = quatframe::Quaternion<T>;
+  std::mt19937_64 rng(12);
+  const std::size_t count = 3 * 16 + 5;
+  std::vector<T> qs(4 * count), angles(3 * count);
+  const T tol = std::is_same_v<T, double> ? T(same_as_scalar) * 4 : (same_as_scalar > 0 ? T(4e-6) : T(0));
+  for (const char* name : {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"}) {
+    const auto seq = quatframe::EulerSequence::parse(name);
+    for (const auto frame : {quatframe::EulerFrame::intrinsic, quatframe::EulerFrame::extrinsic}) {
+      for (std::size_t i = 0; i < count; ++i) {
+        QT q = quatframe::random_rotation(rng).template cast<T>().normalized();
+        if (i % 5 == 2) {  // at a lock: the middle angle at an end of its range
+          const T middle = seq.is_proper() ? (i % 10 == 2 ? T(0) : T(EIGEN_PI)) : T(EIGEN_PI / 2);
+          q = quatframe::quaternion_from_euler(quatframe::Vector3<T>(T(0.3), middle, T(-1.1)), seq, frame);
+        }
+        for (int k = 0; k < 4; ++k) qs[4 * i + k] = q.wxyz()(k);
+      }
+      std::vector<char> lock(count);
+      quatframe::euler_from_quaternions(qs.data(), angles.data(), count, seq, frame, reinterpret_cast<bool*>(lock.data()));
+      for (std::size_t i = 0; i < count; ++i) {
+        const QT q(qs[4 * i], qs[4 * i + 1], qs[4 * i + 2], qs[4 * i + 3]);
+        const auto e = quatframe::euler_from_quaternion(q, seq, frame);
+        EXPECT_EQ(lock[i] != 0, e.gimbal_lock) << name << " " << i;
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_NEAR(angles[3 * i + k], e.angles(k), tol) << name << " " << i << " angle " << k;
+        }
+      }
+    }
+  }
+}
+
+TEST(Batch, EulerBlocksAndTailEqualTheScalarFunctionDouble) { check_euler_batch<double>(); }
+TEST(Batch, EulerBlocksAndTailEqualTheScalarFunctionFloat) { check_euler_batch<float>(); }
 
 }  // namespace

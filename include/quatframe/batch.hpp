@@ -163,16 +163,38 @@ void transform_vectors(const T* q_wxyz, const T* in_xyz, T* out_xyz, std::size_t
 
 /// Euler angles (3n, in sequence order) of n unit quaternions ^A_B q (4n, scalar first); see
 /// euler_from_quaternion for the ranges and the gimbal-lock rule. `gimbal_lock` (n flags) may be null.
+/// Blocks of 8 (double) or 16 (float) quaternions share their 3 × 8 or 3 × 16 atan2 calls,
+/// which with SLEEF run in SIMD registers (detail::atan2_n); the results are those of
+/// euler_from_quaternion on each quaternion.
 template <typename T>
 void euler_from_quaternions(const T* q_wxyz, T* angles, std::size_t n, EulerSequence sequence, EulerFrame frame,
                             bool* gimbal_lock = nullptr) noexcept {
-  for (std::size_t i = 0; i < n; ++i) {
-    const Quaternion<T> q(q_wxyz[4 * i], q_wxyz[4 * i + 1], q_wxyz[4 * i + 2], q_wxyz[4 * i + 3]);
-    const EulerAngles<T> e = euler_from_quaternion(q, sequence, frame);
-    angles[3 * i] = e.angles(0);
-    angles[3 * i + 1] = e.angles(1);
-    angles[3 * i + 2] = e.angles(2);
-    if (gimbal_lock != nullptr) gimbal_lock[i] = e.gimbal_lock;
+  const detail::EulerPlan plan(sequence, frame);
+  const T lock_tolerance = gimbal_lock_tolerance<T>();
+  constexpr std::size_t block = 64 / sizeof(T);
+  std::size_t i = 0;
+  for (; i + block <= n; i += block) {
+    T y[3 * block], x[3 * block], half[3 * block];
+    for (std::size_t e = 0; e < block; ++e) {
+      const T* q = q_wxyz + 4 * (i + e);
+      T ye[3], xe[3];
+      detail::euler_half_angles(q[0], q[1], q[2], q[3], plan, ye, xe);
+      for (int m = 0; m < 3; ++m) y[3 * e + m] = ye[m], x[3 * e + m] = xe[m];
+    }
+    detail::atan2_n<3 * block>(y, x, half);
+    for (std::size_t e = 0; e < block; ++e) {
+      const T he[3] = {half[3 * e], half[3 * e + 1], half[3 * e + 2]};
+      const bool lock = detail::euler_finish(plan, x[3 * e + 2], y[3 * e + 2], he, lock_tolerance, angles + 3 * (i + e));
+      if (gimbal_lock != nullptr) gimbal_lock[i + e] = lock;
+    }
+  }
+  for (; i < n; ++i) {
+    const T* q = q_wxyz + 4 * i;
+    T y[3], x[3], half[3];
+    detail::euler_half_angles(q[0], q[1], q[2], q[3], plan, y, x);
+    detail::atan2_n<3>(y, x, half);
+    const bool lock = detail::euler_finish(plan, x[2], y[2], half, lock_tolerance, angles + 3 * i);
+    if (gimbal_lock != nullptr) gimbal_lock[i] = lock;
   }
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "detail/atan2.hpp"
 #include "matrix.hpp"
 #include "tolerance.hpp"
 #include "unit_quaternion.hpp"
@@ -139,45 +140,58 @@ Quaternion<T> quaternion_from_euler(const Vector3<T>& angles, EulerSequence sequ
   return detail::quaternion_from_euler_unchecked(angles.data(), sequence, frame);
 }
 
-/// The Euler angles of a unit ^A_B q (not checked) for `sequence` and `frame`, such that
-/// quaternion_from_euler(result.angles, sequence, frame) is ±q. Computed from the quaternion
-/// directly, without a matrix: Bernardes & Viollet, "Quaternion to Euler angles conversion: a
-/// direct, general and computationally efficient method", PLOS ONE 17(11), 2022. Ranges and
-/// the gimbal-lock rule: see EulerAngles. Near (not at) a lock the angles still rebuild q to
-/// within a few ε, since the half-angle terms lose only absolute, not relative, precision.
-template <typename T>
-EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence sequence, EulerFrame frame,
-                                     const T& lock_tolerance = gimbal_lock_tolerance<T>()) {
-  using std::atan2;
-  using std::sqrt;
-  const T pi = T(EIGEN_PI);
-  // The method is stated for the active quaternion and extrinsic turns; an intrinsic sequence
-  // is the extrinsic one with axes and angles reversed.
-  const Quaternion<T> active = q_A_B.conjugate();
-  const bool extrinsic = frame == EulerFrame::extrinsic;
-  const int i = sequence.axis(extrinsic ? 0 : 2);
-  const int j = sequence.axis(1);
-  const bool proper = sequence.is_proper();
-  const int k = proper ? 3 - i - j : sequence.axis(extrinsic ? 2 : 0);
-  const int sign = (i - j) * (j - k) * (k - i) / 2;  // +1 for an even permutation (x y z), −1 odd
-  const T s = T(sign);
-  const T qw = active.w();
-  const Vector3<T> qv = active.vec();
+namespace detail {
 
+/// What Bernardes & Viollet's method needs of a sequence and frame, worked out once (a batch
+/// works it out before its loop). The method is stated for the active quaternion and extrinsic
+/// turns about i, j, k; an intrinsic sequence is the extrinsic one with axes and angles reversed.
+struct EulerPlan {
+  EulerPlan(EulerSequence sequence, EulerFrame frame)
+      : extrinsic(frame == EulerFrame::extrinsic),
+        proper(sequence.is_proper()),
+        i(sequence.axis(extrinsic ? 0 : 2)),
+        j(sequence.axis(1)),
+        k(proper ? 3 - i - j : sequence.axis(extrinsic ? 2 : 0)),
+        sign((i - j) * (j - k) * (k - i) / 2) {}
+  bool extrinsic;
+  bool proper;
+  int i, j, k;
+  int sign;  ///< +1 for an even permutation (x y z) of i, j, k, −1 for an odd one
+};
+
+/// The method's first half for the unit ^A_B q: the two half-angle pairs (a, b), (c, d) and
+/// their norms. Then atan2(b, a), atan2(d, c) and atan2(‖cd‖, ‖ab‖) are what euler_finish needs.
+template <typename T>
+EIGEN_ALWAYS_INLINE void euler_half_angles(const T& w, const T& x, const T& y, const T& z, const EulerPlan& plan,
+                                           T (&y_out)[3], T (&x_out)[3]) {
+  using std::sqrt;
+  // The active quaternion is the conjugate of ^A_B q.
+  const T qw = w;
+  const T qv[3] = {-x, -y, -z};
+  const T s = T(plan.sign);
   T a, b, c, d;
-  if (proper) {
-    a = qw, b = qv(i), c = qv(j), d = qv(k) * s;
+  if (plan.proper) {
+    a = qw, b = qv[plan.i], c = qv[plan.j], d = qv[plan.k] * s;
   } else {
-    a = qw - qv(j), b = qv(i) + qv(k) * s, c = qv(j) + qw, d = qv(k) * s - qv(i);
+    a = qw - qv[plan.j], b = qv[plan.i] + qv[plan.k] * s, c = qv[plan.j] + qw, d = qv[plan.k] * s - qv[plan.i];
   }
   // ‖(a, b)‖, ‖(c, d)‖ plainly (they are at most 2 for a unit q), unless a square underflowed.
-  const T tiny = (std::numeric_limits<T>::min)() / Eigen::NumTraits<T>::epsilon();
+  const T tiny = (std::numeric_limits<base_real_t<T>>::min)() / Eigen::NumTraits<base_real_t<T>>::epsilon();
   const T ab2 = a * a + b * b, cd2 = c * c + d * d;
-  const T ab = ab2 > tiny ? sqrt(ab2) : detail::safe_norm(Eigen::Matrix<T, 2, 1>(a, b));
-  const T cd = cd2 > tiny ? sqrt(cd2) : detail::safe_norm(Eigen::Matrix<T, 2, 1>(c, d));
-  const T half_sum = atan2(b, a);
-  const T half_diff = atan2(d, c);
+  const T ab = ab2 > tiny ? sqrt(ab2) : safe_norm(Eigen::Matrix<T, 2, 1>(a, b));
+  const T cd = cd2 > tiny ? sqrt(cd2) : safe_norm(Eigen::Matrix<T, 2, 1>(c, d));
+  y_out[0] = b, x_out[0] = a;    // half the sum of the outer angles
+  y_out[1] = d, x_out[1] = c;    // half their difference
+  y_out[2] = cd, x_out[2] = ab;  // half the middle angle
+}
 
+/// The method's second half: the angles in the caller's order from the three atan2 values
+/// (`half` = {atan2(b, a), atan2(d, c), atan2(cd, ab)}) and the two norms (x_in[2], y_in[2] of
+/// euler_half_angles). Returns whether q is at a gimbal lock.
+template <typename T>
+EIGEN_ALWAYS_INLINE bool euler_finish(const EulerPlan& plan, const T& ab, const T& cd, const T (&half)[3],
+                                      const T& lock_tolerance, T* angles) {
+  const T pi = constant<T>(3.141592653589793238462643383279502884L);
   // e0, e1, e2: angles of the extrinsic sequence i, j, k (before the Tait–Bryan sign and shift).
   T e0, e1, e2;
   bool lock = false;
@@ -187,8 +201,8 @@ EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence s
     // 0: that is e2 for an extrinsic caller, e0 for an intrinsic one (the order is reversed).
     const bool middle_zero = cd <= ab;
     e1 = middle_zero ? T(0) : pi;
-    const T fixed = middle_zero ? T(2) * half_sum : T(2) * half_diff;  // e0 + e2, or e2 − e0
-    if (extrinsic) {
+    const T fixed = middle_zero ? T(2) * half[0] : T(2) * half[1];  // e0 + e2, or e2 − e0
+    if (plan.extrinsic) {
       e2 = T(0);
       e0 = middle_zero ? fixed : -fixed;
     } else {
@@ -196,17 +210,39 @@ EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence s
       e2 = fixed;
     }
   } else {
-    e1 = T(2) * atan2(cd, ab);
-    e0 = half_sum - half_diff;
-    e2 = half_sum + half_diff;
+    e1 = T(2) * half[2];
+    e0 = half[0] - half[1];
+    e2 = half[0] + half[1];
   }
-  if (!proper) {
-    e2 = e2 * s;
+  if (!plan.proper) {
+    e2 = e2 * T(plan.sign);
     e1 = e1 - pi / T(2);
   }
-  Vector3<T> out = extrinsic ? Vector3<T>(e0, e1, e2) : Vector3<T>(e2, e1, e0);
-  out(0) = detail::wrap_pi(out(0));
-  out(2) = detail::wrap_pi(out(2));
+  angles[0] = wrap_pi(plan.extrinsic ? e0 : e2);
+  angles[1] = e1;
+  angles[2] = wrap_pi(plan.extrinsic ? e2 : e0);
+  return lock;
+}
+
+}  // namespace detail
+
+/// The Euler angles of a unit ^A_B q (not checked) for `sequence` and `frame`, such that
+/// quaternion_from_euler(result.angles, sequence, frame) is ±q. Computed from the quaternion
+/// directly, without a matrix: Bernardes & Viollet, "Quaternion to Euler angles conversion: a
+/// direct, general and computationally efficient method", PLOS ONE 17(11), 2022. Ranges and
+/// the gimbal-lock rule: see EulerAngles. Near (not at) a lock the angles still rebuild q to
+/// within a few ε, since the half-angle terms lose only absolute, not relative, precision.
+/// The method's three atan2 are evaluated together (detail::atan2_n: one SIMD call through SLEEF
+/// for double and float where the build has it).
+template <typename T>
+EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence sequence, EulerFrame frame,
+                                     const T& lock_tolerance = gimbal_lock_tolerance<T>()) {
+  const detail::EulerPlan plan(sequence, frame);
+  T y[3], x[3], half[3];
+  detail::euler_half_angles(q_A_B.w(), q_A_B.x(), q_A_B.y(), q_A_B.z(), plan, y, x);
+  detail::atan2_n<3>(y, x, half);
+  Vector3<T> out;
+  const bool lock = detail::euler_finish(plan, x[2], y[2], half, lock_tolerance, out.data());
   return {out, sequence, frame, lock};
 }
 
