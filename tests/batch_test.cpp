@@ -131,14 +131,16 @@ TEST(Batch, PerVectorRotationsAndEuler) {
 
 // The Euler batch works in blocks of 64 bytes of quaternions (8 double, 16 float) whose atan2 go
 // to SLEEF together: every flavour, blocks and tail, gimbal locks among them, equals the scalar
-// function (whose own accuracy the other tests check).
+// function (whose own accuracy the other tests check), in float to within an ulp or two.
 template <typename T>
 void check_euler_batch() {
   using QT = quatframe::Quaternion<T>;
   std::mt19937_64 rng(12);
   const std::size_t count = 3 * 16 + 5;
   std::vector<T> qs(4 * count), angles(3 * count);
-  const T tol = std::is_same_v<T, double> ? T(same_as_scalar) * 4 : (same_as_scalar > 0 ? T(4e-6) : T(0));
+  // float: SLEEF in the batch's blocks, glibc's atan2f one at a time (faster there), each within
+  // an ulp of the true angle.
+  const T tol = std::is_same_v<T, double> ? T(same_as_scalar) * 4 : T(4e-6);
   for (const char* name : {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"}) {
     const auto seq = quatframe::EulerSequence::parse(name);
     for (const auto frame : {quatframe::EulerFrame::intrinsic, quatframe::EulerFrame::extrinsic}) {

@@ -97,4 +97,26 @@ TYPED_TEST(QuaternionTest, ExpAndLog) {
   EXPECT_TRUE(qf_test::near_quat(quatframe::log(Q(-1, 0, 0, 0)), Q(0, TypeParam(EIGEN_PI), 0, 0), tol<TypeParam>()));
 }
 
+TYPED_TEST(QuaternionTest, ExpAndLogOverTheWholeRange) {
+  // Squares that would underflow or overflow are rescaled: the answers are the closed forms.
+  using Q = quatframe::Quaternion<TypeParam>;
+  using Lim = std::numeric_limits<TypeParam>;
+  const TypeParam small = std::sqrt((Lim::min)()) / TypeParam(16);  // its square underflows
+  const TypeParam large = std::sqrt((Lim::max)()) * TypeParam(4);   // its square overflows
+  const TypeParam rel = 4 * Lim::epsilon();
+  // ‖(s, 0, 0, 0)‖ = s, so log = (ln s, 0, 0, 0); log 0 alone is an error.
+  const Q ls = quatframe::log(Q(small, 0, 0, 0));
+  EXPECT_NEAR(ls.w(), std::log(small), rel * std::abs(std::log(small)));
+  EXPECT_EQ(ls.vec(), quatframe::Vector3<TypeParam>::Zero());
+  // (L, L, 0, 0) = √2·L at 45°: log = (ln(√2·L), π/4, 0, 0).
+  const Q ll = quatframe::log(Q(large, large, 0, 0));
+  EXPECT_NEAR(ll.w(), std::log(std::sqrt(TypeParam(2))) + std::log(large), rel * std::abs(std::log(large)));
+  EXPECT_NEAR(ll.x(), TypeParam(EIGEN_PI / 4), rel);
+  // A vector part whose square underflows: exp(0, s, s, 0) = (1, s, s, 0) to rounding, log back.
+  const Q es = quatframe::exp(Q(0, small, small, 0));
+  EXPECT_EQ(es.w(), TypeParam(1));
+  EXPECT_NEAR(es.x(), small, rel * small);
+  EXPECT_NEAR(quatframe::log(es).y(), small, rel * small);
+}
+
 }  // namespace

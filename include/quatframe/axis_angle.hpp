@@ -74,7 +74,7 @@ Quaternion<T> quaternion_from_rotation_vector(const Vector3<T>& r) {
   using std::sin;
   using std::sqrt;
   detail::require_finite("rotation vector", r.x(), r.y(), r.z());
-  const T angle = detail::safe_norm(r);
+  const T angle = detail::fast_norm(r);
   if (!detail::is_finite(angle)) {
     throw Error(ErrorCode::non_finite, "rotation vector's norm (the angle) overflows: it is beyond the largest double");
   }

@@ -176,10 +176,9 @@ EIGEN_ALWAYS_INLINE void euler_half_angles(const T& w, const T& x, const T& y, c
     a = qw - qv[plan.j], b = qv[plan.i] + qv[plan.k] * s, c = qv[plan.j] + qw, d = qv[plan.k] * s - qv[plan.i];
   }
   // ‖(a, b)‖, ‖(c, d)‖ plainly (they are at most 2 for a unit q), unless a square underflowed.
-  const T tiny = (std::numeric_limits<base_real_t<T>>::min)() / Eigen::NumTraits<base_real_t<T>>::epsilon();
   const T ab2 = a * a + b * b, cd2 = c * c + d * d;
-  const T ab = ab2 > tiny ? sqrt(ab2) : safe_norm(Eigen::Matrix<T, 2, 1>(a, b));
-  const T cd = cd2 > tiny ? sqrt(cd2) : safe_norm(Eigen::Matrix<T, 2, 1>(c, d));
+  const T ab = plain_square_sum(ab2) ? sqrt(ab2) : safe_norm(Eigen::Matrix<T, 2, 1>(a, b));
+  const T cd = plain_square_sum(cd2) ? sqrt(cd2) : safe_norm(Eigen::Matrix<T, 2, 1>(c, d));
   y_out[0] = b, x_out[0] = a;    // half the sum of the outer angles
   y_out[1] = d, x_out[1] = c;    // half their difference
   y_out[2] = cd, x_out[2] = ab;  // half the middle angle

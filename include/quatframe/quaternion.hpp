@@ -159,6 +159,23 @@ T safe_norm(const Eigen::Matrix<T, N, 1>& v) {
   return largest * sqrt(scaled.squaredNorm());
 }
 
+/// Whether a sum of squares s can be square-rooted as it is: it neither overflowed nor lost more
+/// than ε relatively to underflowed terms (s > min/ε). Otherwise safe_norm rescales.
+template <typename T>
+bool plain_square_sum(const T& s) {
+  using Real = base_real_t<T>;
+  return s > T((std::numeric_limits<Real>::min)() / std::numeric_limits<Real>::epsilon()) &&
+         s <= T((std::numeric_limits<Real>::max)());
+}
+
+/// ‖v‖: the plain square root of v·v where that is exact to rounding, else safe_norm.
+template <typename T, int N>
+T fast_norm(const Eigen::Matrix<T, N, 1>& v) {
+  using std::sqrt;
+  const T s = v.squaredNorm();
+  return plain_square_sum(s) ? sqrt(s) : safe_norm(v);
+}
+
 /// v/‖v‖ for a non-zero v, accurate even when ‖v‖ itself would be subnormal (v is first scaled by
 /// its largest component, so the division never uses an imprecise tiny norm).
 template <typename T, int N>
@@ -168,16 +185,24 @@ Eigen::Matrix<T, N, 1> unit_direction(const Eigen::Matrix<T, N, 1>& v) {
   return scaled / sqrt(scaled.squaredNorm());
 }
 
-/// sin(t)/t, accurate at and near t = 0 (Taylor series below t² ≤ √ε, where its error is < ε²).
+/// sin(t)/t from t and sin t, accurate at and near t = 0 (Taylor series below t² ≤ √ε, where its
+/// error is < ε²). Callers that also need cos t compute sin t and cos t side by side, which the
+/// compiler turns into one sincos call.
+template <typename T>
+T sinc_given(const T& t, const T& sin_t) {
+  using std::sqrt;
+  const T t2 = t * t;
+  if (t2 <= constant<T>(sqrt(base_epsilon<T>()))) {
+    return T(1) - t2 / T(6) + t2 * t2 / T(120);
+  }
+  return sin_t / t;
+}
+
+/// sin(t)/t, accurate at and near t = 0 (see sinc_given).
 template <typename T>
 T sinc(const T& t) {
   using std::sin;
-  using std::sqrt;
-  const T t2 = t * t;
-  if (t2 <= sqrt(Eigen::NumTraits<T>::epsilon())) {
-    return T(1) - t2 / T(6) + t2 * t2 / T(120);
-  }
-  return sin(t) / t;
+  return sinc_given(t, T(sin(t)));
 }
 }  // namespace detail
 
@@ -186,38 +211,46 @@ template <typename T>
 Quaternion<T> exp(const Quaternion<T>& q) {
   using std::cos;
   using std::exp;
-  using std::sqrt;
+  using std::sin;
   const Vector3<T> v = q.vec();
-  const T angle = detail::safe_norm(v);
+  const T angle = detail::fast_norm(v);
   const T scale = exp(q.w());
-  return Quaternion<T>(scale * cos(angle), (scale * detail::sinc(angle)) * v);
+  const T sine = sin(angle), cosine = cos(angle);
+  return Quaternion<T>(scale * cosine, (scale * detail::sinc_given(angle, sine)) * v);
 }
 
 /// The principal quaternion logarithm log q = (ln‖q‖, atan2(‖v‖, w) · v/‖v‖), whose vector part
 /// has norm in [0, π]. Throws Error(zero_norm) for q = 0 and Error(non_finite) for NaN/Inf.
 /// A negative real q has no defined direction; its log takes the x axis: log(−1) = (0, π, 0, 0).
+/// Exact over the whole double range: ‖q‖ and ‖v‖ are rescaled when their squares would
+/// underflow or overflow (log of (1e-200, 0, 0, 0) is ln 1e-200, not an error).
 template <typename T>
 Quaternion<T> log(const Quaternion<T>& q) {
   using std::atan2;
   using std::log;
-  using std::sqrt;
   detail::require_finite("quaternion for log", q.w(), q.x(), q.y(), q.z());
   const T n2 = q.squared_norm();
-  if (!(n2 > T(0))) {
-    throw Error(ErrorCode::zero_norm, "quaternion for log is zero: log 0 is undefined");
+  T log_norm;
+  if (detail::plain_square_sum(n2)) {
+    log_norm = log(n2) / T(2);
+  } else {
+    const T n = detail::safe_norm(q.wxyz());
+    if (!(n > T(0))) {
+      throw Error(ErrorCode::zero_norm, "quaternion for log is zero: log 0 is undefined");
+    }
+    log_norm = log(n);
   }
   const Vector3<T> v = q.vec();
-  const T vn = detail::safe_norm(v);
-  const T half_log_n2 = log(n2) / T(2);
+  const T vn = detail::fast_norm(v);
   if (vn == T(0)) {
     if (q.w() < T(0)) {
       const T pi = T(EIGEN_PI);
-      return Quaternion<T>(half_log_n2, pi, T(0), T(0));
+      return Quaternion<T>(log_norm, pi, T(0), T(0));
     }
-    return Quaternion<T>(half_log_n2, T(0), T(0), T(0));
+    return Quaternion<T>(log_norm, T(0), T(0), T(0));
   }
   const T angle = atan2(vn, q.w());
-  return Quaternion<T>(half_log_n2, (angle / vn) * v);
+  return Quaternion<T>(log_norm, (angle / vn) * v);
 }
 
 }  // namespace quatframe
