@@ -123,7 +123,8 @@ TEST(Batch, PerVectorRotationsAndEuler) {
                                   quatframe::transform(q, V(in[3 * i], in[3 * i + 1], in[3 * i + 2])),
                                   same_as_scalar * (1 + V(in[3 * i], in[3 * i + 1], in[3 * i + 2]).norm())));
     const auto e = quatframe::euler_from_quaternion(q, seq, quatframe::EulerFrame::extrinsic);
-    EXPECT_TRUE(qf_test::near_mat(V(angles[3 * i], angles[3 * i + 1], angles[3 * i + 2]), e.angles, same_as_scalar * 4));
+    // Within an ulp or two: the batch's atan2 may be SLEEF's (1 ulp), the scalar's libm's (0.5).
+    EXPECT_TRUE(qf_test::near_mat(V(angles[3 * i], angles[3 * i + 1], angles[3 * i + 2]), e.angles, 4 * eps * double(EIGEN_PI)));
     EXPECT_EQ(lock[i] != 0, e.gimbal_lock);
     EXPECT_TRUE(qf_test::same_rotation(Q(back[4 * i], back[4 * i + 1], back[4 * i + 2], back[4 * i + 3]), q, 8 * eps));
   }
@@ -131,16 +132,15 @@ TEST(Batch, PerVectorRotationsAndEuler) {
 
 // The Euler batch works in blocks of 64 bytes of quaternions (8 double, 16 float) whose atan2 go
 // to SLEEF together: every flavour, blocks and tail, gimbal locks among them, equals the scalar
-// function (whose own accuracy the other tests check), in float to within an ulp or two.
+// function (whose own accuracy the other tests check) to within an ulp or two.
 template <typename T>
 void check_euler_batch() {
   using QT = quatframe::Quaternion<T>;
   std::mt19937_64 rng(12);
   const std::size_t count = 3 * 16 + 5;
   std::vector<T> qs(4 * count), angles(3 * count);
-  // float: SLEEF in the batch's blocks, glibc's atan2f one at a time (faster there), each within
-  // an ulp of the true angle.
-  const T tol = std::is_same_v<T, double> ? T(same_as_scalar) * 4 : T(4e-6);
+  // SLEEF in the batch's blocks (1 ulp), libm one at a time (0.5 ulp): 4 ulps of π apart at most.
+  const T tol = 4 * std::numeric_limits<T>::epsilon() * T(EIGEN_PI);
   for (const char* name : {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"}) {
     const auto seq = quatframe::EulerSequence::parse(name);
     for (const auto frame : {quatframe::EulerFrame::intrinsic, quatframe::EulerFrame::extrinsic}) {

@@ -164,9 +164,9 @@ void transform_vectors(const T* q_wxyz, const T* in_xyz, T* out_xyz, std::size_t
 /// Euler angles (3n, in sequence order) of n unit quaternions ^A_B q (4n, scalar first); see
 /// euler_from_quaternion for the ranges and the gimbal-lock rule. `gimbal_lock` (n flags) may be null.
 /// Blocks of 8 (double) or 16 (float) quaternions share their 3 × 8 or 3 × 16 atan2 calls,
-/// which with SLEEF run in SIMD registers (detail::atan2_n). The results are those of
-/// euler_from_quaternion on each quaternion; in float they may differ from it by an ulp, since
-/// one at a time float takes libm's atan2f, which is faster there.
+/// which with SLEEF run in SIMD registers (detail::atan2_n; the tail goes one at a time). The
+/// results are those of euler_from_quaternion on each quaternion to within an ulp: SLEEF's atan2
+/// is within 1 ulp of the true angle, libm's (one at a time) within 0.5.
 template <typename T>
 void euler_from_quaternions(const T* q_wxyz, T* angles, std::size_t n, EulerSequence sequence, EulerFrame frame,
                             bool* gimbal_lock = nullptr) noexcept {

@@ -231,8 +231,7 @@ EIGEN_ALWAYS_INLINE bool euler_finish(const EulerPlan& plan, const T& ab, const 
 /// direct, general and computationally efficient method", PLOS ONE 17(11), 2022. Ranges and
 /// the gimbal-lock rule: see EulerAngles. Near (not at) a lock the angles still rebuild q to
 /// within a few ε, since the half-angle terms lose only absolute, not relative, precision.
-/// The method's three atan2 are evaluated together (detail::atan2_n: one SIMD call through SLEEF
-/// for double and float where the build has it).
+/// Its cost is its three atan2 (libm's, here; euler_from_quaternions sends a batch's to SLEEF).
 template <typename T>
 EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence sequence, EulerFrame frame,
                                      const T& lock_tolerance = gimbal_lock_tolerance<T>()) {

@@ -185,6 +185,24 @@ std::vector<Case> cases() {
            "geodesic distance of the rebuilt rotation, in ε rad; the angles themselves are ill-conditioned there"});
     }
   }
+  c.push_back({"quaternion → Euler, batch of 8 (euler_from_quaternions: SLEEF's atan2), all 24 flavours", "abs", 8,
+               [] {
+                 const EulerSequence seq = EulerSequence::parse(kSequences[static_cast<std::size_t>(uniform(0, 12))]);
+                 const EulerFrame f = uniform(0, 1) < 0.5 ? EulerFrame::intrinsic : EulerFrame::extrinsic;
+                 double q8[32], a8[24];
+                 for (int k = 0; k < 8; ++k) {
+                   const Qd q = random_unit();
+                   for (int m = 0; m < 4; ++m) q8[4 * k + m] = q.wxyz()(m);
+                 }
+                 euler_from_quaternions(q8, a8, 8, seq, f);
+                 double worst = 0;
+                 for (int k = 0; k < 8; ++k) {
+                   const auto r = euler_from_quaternion(wide(Qd(q8[4 * k], q8[4 * k + 1], q8[4 * k + 2], q8[4 * k + 3])), seq, f);
+                   for (int i = 0; i < 3; ++i) worst = std::max(worst, angle_error(a8[3 * k + i], r.angles(i)));
+                 }
+                 return worst;
+               },
+               "eight conversions per sample, the worst of them"});
   c.push_back({"Euler → quaternion (all 24 flavours)", "abs", 4,
                [] {
                  const EulerSequence seq = EulerSequence::parse(kSequences[static_cast<std::size_t>(uniform(0, 12))]);

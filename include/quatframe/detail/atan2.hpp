@@ -85,17 +85,18 @@ constexpr int sleef_width() {
 #endif
 
 /// out[i] = atan2(y[i], x[i]) for i < N, with std::atan2's special cases (signed zeros, ±π).
-/// For double (and float, N ≥ 8) with SLEEF: its vectorised atan2, at most 1 ulp from the true
+/// For double and float, N ≥ 8, with SLEEF: its vectorised atan2, at most 1 ulp from the true
 /// value (std::atan2 of glibc: 0.5 ulp here), N values in ⌈N / width⌉ calls. Any other T (long
 /// double, automatic-differentiation scalars) or without SLEEF: std::atan2 (or the T's own
 /// atan2 found by argument-dependent lookup) for each.
 template <std::size_t N, typename T>
 inline void atan2_n(const T* y, const T* x, T* out) {
 #if defined(QUATFRAME_SLEEF_X86)
-  // A single SLEEF call is latency-bound (≈ 45 ns here for 2 to 8 lanes, double or float):
-  // for double that beats three libm atan2 (≈ 70 ns in a row), for float it does not (glibc's
-  // atan2f, ≈ 30 ns for three), so float goes to SLEEF only for a batch's blocks.
-  if constexpr (std::is_same_v<T, double> || (std::is_same_v<T, float> && N >= 8)) {
+  // A SLEEF call pays off for a batch's blocks only: one alone is latency-bound (≈ 45 ns here
+  // for 2 to 8 lanes), and three libm atan2 in a loop overlap with the neighbouring iterations
+  // (measured: 44 ns against SLEEF's 49 per double conversion, 30 against 45 in float), besides
+  // being correctly rounded more often.
+  if constexpr ((std::is_same_v<T, double> || std::is_same_v<T, float>) && N >= 8) {
     constexpr int w = sleef_width<T, N>();
     constexpr std::size_t full = N / w * w;
     for (std::size_t i = 0; i < full; i += w) SleefAtan2<T, w>::run(y + i, x + i, out + i);
