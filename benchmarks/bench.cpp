@@ -214,6 +214,37 @@ template <typename T> void batch_euler_quatframe(benchmark::State& s) {
   for (auto _ : s) { quatframe::euler_from_quaternions(b.q.data(), b.out.data(), n, quatframe::EulerSequence::zyx(), quatframe::EulerFrame::intrinsic); benchmark::ClobberMemory(); }
   s.SetItemsProcessed(s.iterations() * static_cast<std::int64_t>(n));
 }
+template <typename T> void batch_euler_eigen(benchmark::State& s) {  // the same angles by Eigen, in a loop
+  const std::size_t n = static_cast<std::size_t>(s.range(0)); Batch<T> b(n);
+  for (auto _ : s) {
+    for (std::size_t i = 0; i < n; ++i) {
+      // ^A_B q's angles are those of the active rotation's matrix, which is ^A_B M.
+      const Eigen::Matrix<T, 3, 1> e = Eigen::Quaternion<T>(b.q[4 * i], b.q[4 * i + 1], b.q[4 * i + 2], b.q[4 * i + 3])
+                                           .toRotationMatrix().eulerAngles(2, 1, 0);
+      b.out[3 * i] = e(0); b.out[3 * i + 1] = e(1); b.out[3 * i + 2] = e(2);
+    }
+    benchmark::ClobberMemory();
+  }
+  s.SetItemsProcessed(s.iterations() * static_cast<std::int64_t>(n));
+}
+
+template <typename T> void batch_compose_quatframe(benchmark::State& s) {  // out[i] = q[i] ⊗ q[n − 1 − i]
+  const std::size_t n = static_cast<std::size_t>(s.range(0)); Batch<T> b(n); std::vector<T> r(b.q.rbegin(), b.q.rend()), out(4 * n);
+  for (auto _ : s) { quatframe::compose_rotations(b.q.data(), r.data(), out.data(), n); benchmark::ClobberMemory(); }
+  s.SetItemsProcessed(s.iterations() * static_cast<std::int64_t>(n));
+}
+template <typename T> void batch_compose_eigen(benchmark::State& s) {
+  const std::size_t n = static_cast<std::size_t>(s.range(0)); Batch<T> b(n); std::vector<T> r(b.q.rbegin(), b.q.rend()), out(4 * n);
+  for (auto _ : s) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Quaternion<T> c = Eigen::Quaternion<T>(b.q[4 * i], b.q[4 * i + 1], b.q[4 * i + 2], b.q[4 * i + 3]) *
+                                     Eigen::Quaternion<T>(r[4 * i], r[4 * i + 1], r[4 * i + 2], r[4 * i + 3]);
+      out[4 * i] = c.w(); out[4 * i + 1] = c.x(); out[4 * i + 2] = c.y(); out[4 * i + 3] = c.z();
+    }
+    benchmark::ClobberMemory();
+  }
+  s.SetItemsProcessed(s.iterations() * static_cast<std::int64_t>(n));
+}
 
 #define QF_OPS(op, ...) \
   BENCHMARK_TEMPLATE(op##_quatframe, double)->Name(#op "/quatframe/double"); \
@@ -250,7 +281,15 @@ QF_BATCH(batch_per_vector_glm, "batch_per_vector/glm", double)
 QF_BATCH(batch_per_vector_glm, "batch_per_vector/glm", float)
 QF_BATCH(copy_one_rotation_bytes, "copy/memcpy", double)
 QF_BATCH(copy_one_rotation_bytes, "copy/memcpy", float)
-BENCHMARK_TEMPLATE(batch_euler_quatframe, double)->Name("batch_euler_zyx/quatframe/double")->Arg(1000000)->Unit(benchmark::kMicrosecond);
+#define QF_BATCH_EULER(fn, name, T) BENCHMARK_TEMPLATE(fn, T)->Name(name "/" #T)->Arg(1000000)->Unit(benchmark::kMicrosecond);
+QF_BATCH_EULER(batch_euler_quatframe, "batch_euler_zyx/quatframe", double)
+QF_BATCH_EULER(batch_euler_quatframe, "batch_euler_zyx/quatframe", float)
+QF_BATCH_EULER(batch_euler_eigen, "batch_euler_zyx/eigen", double)
+QF_BATCH_EULER(batch_euler_eigen, "batch_euler_zyx/eigen", float)
+QF_BATCH_EULER(batch_compose_quatframe, "batch_compose/quatframe", double)
+QF_BATCH_EULER(batch_compose_quatframe, "batch_compose/quatframe", float)
+QF_BATCH_EULER(batch_compose_eigen, "batch_compose/eigen", double)
+QF_BATCH_EULER(batch_compose_eigen, "batch_compose/eigen", float)
 
 }  // namespace
 

@@ -56,7 +56,10 @@ for (op, scalar) in sorted(ops):
     else:
         print(f"| {op} | {scalar} | {libs['quatframe']:.2f} | — | — | — |")
 
-print("\n## Batches (million vectors per second; % of memcpy bandwidth for the same bytes, same run)\n")
+print("\n## Batches (million vectors per second; % of memcpy bandwidth, same run)\n")
+print("GB/s counts every byte read and written once (one rotation: 3 values in, 3 out per vector;")
+print("per vector: 4 + 3 in, 3 out). % of copy: that rate against memcpy's of the one-rotation batch's")
+print("bytes at the same N, counted the same way. batch_euler_zyx, batch_compose: rotations per second.\n")
 print("| batch | scalar | N | quatframe Mvec/s | quatframe GB/s | % of copy | best peer | peer Mvec/s | ratio (≥ 1: quatframe faster) |")
 print("|---|---|---|---|---|---|---|---|---|")
 for (op, scalar, n) in sorted(batches):
@@ -67,7 +70,7 @@ for (op, scalar, n) in sorted(batches):
         continue
     q = libs["quatframe"]
     copy = batches.get(("copy", scalar, n), {}).get("memcpy")
-    pct = f"{100 * q['bytes_per_second'] / copy['bytes_per_second']:.0f} %" if copy and "bytes_per_second" in q and op == "batch_one_rotation" else "—"
+    pct = f"{100 * q['bytes_per_second'] / copy['bytes_per_second']:.0f} %" if copy and "bytes_per_second" in q and op in ("batch_one_rotation", "batch_per_vector") else "—"
     gbs = f"{q['bytes_per_second'] / 1e9:.1f}" if "bytes_per_second" in q else "—"
     peers = {k: v for k, v in libs.items() if k != "quatframe"}
     if peers:

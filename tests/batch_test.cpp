@@ -169,4 +169,97 @@ void check_euler_batch() {
 TEST(Batch, EulerBlocksAndTailEqualTheScalarFunctionDouble) { check_euler_batch<double>(); }
 TEST(Batch, EulerBlocksAndTailEqualTheScalarFunctionFloat) { check_euler_batch<float>(); }
 
+TEST(Batch, ComposeAndMatrixConversionsEqualTheScalarFunctions) {
+  std::mt19937_64 rng(21);
+  const std::size_t count = 37;
+  std::vector<double> a(4 * count), b(4 * count), ab(4 * count), m(9 * count), back(4 * count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const Q qa = quatframe::random_rotation(rng), qb = quatframe::random_rotation(rng);
+    for (int k = 0; k < 4; ++k) a[4 * i + k] = qa.wxyz()(k), b[4 * i + k] = qb.wxyz()(k);
+  }
+  quatframe::compose_rotations(a.data(), b.data(), ab.data(), count);
+  quatframe::matrices_from_quaternions(a.data(), m.data(), count);
+  quatframe::quaternions_from_matrices(m.data(), back.data(), count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const Q qa(a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]), qb(b[4 * i], b[4 * i + 1], b[4 * i + 2], b[4 * i + 3]);
+    EXPECT_TRUE(qf_test::near_quat(Q(ab[4 * i], ab[4 * i + 1], ab[4 * i + 2], ab[4 * i + 3]), qa * qb, same_as_scalar));
+    const quatframe::Matrix3<double> want = quatframe::matrix_from_quaternion(qa);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(m[9 * i + 3 * r + c], want(r, c), same_as_scalar) << "row by row";
+    }
+    EXPECT_TRUE(qf_test::same_rotation(Q(back[4 * i], back[4 * i + 1], back[4 * i + 2], back[4 * i + 3]), qa, 8 * eps));
+  }
+  // in place: out may be a
+  quatframe::compose_rotations(a.data(), b.data(), a.data(), count);
+  EXPECT_EQ(a, ab);
+}
+
+TEST(Batch, EigenFormsColumnsRowsAndStridedBlocks) {
+  std::mt19937_64 rng(22);
+  const Q q = quatframe::random_rotation(rng);
+  const Eigen::Index count = 29;
+  const quatframe::Matrix3X<double> in = quatframe::Matrix3X<double>::Random(3, count);
+  auto want = [&](Eigen::Index i) { return quatframe::transform(q, V(in.col(i))); };
+  const double tol = 16 * eps * 4;
+  // 3 × N, contiguous: the AoS kernel
+  quatframe::Matrix3X<double> out(3, count);
+  quatframe::transform_columns(q, in, out);
+  for (Eigen::Index i = 0; i < count; ++i) EXPECT_TRUE(qf_test::near_mat(V(out.col(i)), want(i), tol)) << i;
+  // a Map over a plain buffer, in place
+  std::vector<double> buffer(in.data(), in.data() + in.size());
+  Eigen::Map<quatframe::Matrix3X<double>> mapped(buffer.data(), 3, count);
+  quatframe::transform_columns(q, mapped, mapped);
+  for (Eigen::Index i = 0; i < count; ++i) EXPECT_TRUE(qf_test::near_mat(V(mapped.col(i)), want(i), tol)) << i;
+  // the top three rows of a 4 × N matrix: outer stride 4, column by column
+  Eigen::Matrix<double, 4, Eigen::Dynamic> wide = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, count);
+  wide.topRows<3>() = in;
+  quatframe::Matrix3X<double> strided_out(3, count);
+  quatframe::transform_columns(q, wide.topRows<3>(), strided_out);
+  for (Eigen::Index i = 0; i < count; ++i) EXPECT_TRUE(qf_test::near_mat(V(strided_out.col(i)), want(i), tol)) << i;
+  // N × 3 column-major: the SoA kernel
+  const quatframe::MatrixX3<double> rows_in = in.transpose();
+  quatframe::MatrixX3<double> rows_out(count, 3);
+  quatframe::transform_rows(q, rows_in, rows_out);
+  for (Eigen::Index i = 0; i < count; ++i) EXPECT_TRUE(qf_test::near_mat(V(rows_out.row(i).transpose()), want(i), tol)) << i;
+  // one quaternion per column
+  quatframe::Matrix4X<double> qs(4, count);
+  for (Eigen::Index i = 0; i < count; ++i) qs.col(i) = quatframe::random_rotation(rng).wxyz();
+  quatframe::transform_columns(qs, in, out);
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const Q qi(qs(0, i), qs(1, i), qs(2, i), qs(3, i));
+    EXPECT_TRUE(qf_test::near_mat(V(out.col(i)), quatframe::transform(qi, V(in.col(i))), tol)) << i;
+  }
+  // float binds the same way
+  const quatframe::Matrix3X<float> in_f = in.cast<float>();
+  quatframe::Matrix3X<float> out_f(3, count);
+  quatframe::transform_columns(q.cast<float>(), in_f, out_f);
+  quatframe::transform_columns(q, in, out);
+  for (Eigen::Index i = 0; i < count; ++i) {
+    EXPECT_TRUE(qf_test::near_mat(V(out_f.col(i).cast<double>()), V(out.col(i)), 1e-5)) << i;
+  }
+}
+
+TEST(Batch, EigenFormsRejectSizesThatDiffer) {
+  const Q q = Q::identity();
+  const quatframe::Matrix3X<double> in = quatframe::Matrix3X<double>::Ones(3, 5);
+  quatframe::Matrix3X<double> out = quatframe::Matrix3X<double>::Zero(3, 4);
+  const auto code_of = [](auto&& f) {
+    try {
+      f();
+    } catch (const quatframe::Error& e) {
+      return e.code();
+    }
+    return quatframe::ErrorCode::non_finite;  // not thrown: any other code fails the test
+  };
+  EXPECT_EQ(code_of([&] { quatframe::transform_columns(q, in, out); }), quatframe::ErrorCode::size_mismatch);
+  EXPECT_TRUE(out.isZero()) << "nothing written";
+  quatframe::MatrixX3<double> rows_out = quatframe::MatrixX3<double>::Zero(4, 3);
+  EXPECT_EQ(code_of([&] { quatframe::transform_rows(q, in.transpose(), rows_out); }), quatframe::ErrorCode::size_mismatch);
+  const quatframe::Matrix4X<double> qs = quatframe::Matrix4X<double>::Zero(4, 4);
+  EXPECT_EQ(code_of([&] { quatframe::transform_columns(qs, in, out); }), quatframe::ErrorCode::size_mismatch);
+  const Eigen::MatrixXd three_rows = Eigen::MatrixXd::Zero(3, 5);
+  quatframe::Matrix3X<double> out5(3, 5);
+  EXPECT_EQ(code_of([&] { quatframe::transform_columns(three_rows, in, out5); }), quatframe::ErrorCode::size_mismatch);
+}
+
 }  // namespace

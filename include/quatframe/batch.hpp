@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <type_traits>
 
 #if defined(__AVX__)
@@ -199,6 +200,49 @@ void euler_from_quaternions(const T* q_wxyz, T* angles, std::size_t n, EulerSequ
   }
 }
 
+/// out[i] = a[i] ⊗ b[i] for n pairs of quaternions (4n each, scalar first): with a[i] = ^A_B q and
+/// b[i] = ^B_C q, out[i] = ^A_C q. `out` may be `a` or `b`.
+template <typename T>
+void compose_rotations(const T* a_wxyz, const T* b_wxyz, T* out_wxyz, std::size_t n) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    const Quaternion<T> a(a_wxyz[4 * i], a_wxyz[4 * i + 1], a_wxyz[4 * i + 2], a_wxyz[4 * i + 3]);
+    const Quaternion<T> b(b_wxyz[4 * i], b_wxyz[4 * i + 1], b_wxyz[4 * i + 2], b_wxyz[4 * i + 3]);
+    const Quaternion<T> c = a * b;
+    out_wxyz[4 * i] = c.w();
+    out_wxyz[4 * i + 1] = c.x();
+    out_wxyz[4 * i + 2] = c.y();
+    out_wxyz[4 * i + 3] = c.z();
+  }
+}
+
+/// Matrices ^A_B M (9n, each row by row) of n unit quaternions ^A_B q (4n, scalar first); see
+/// matrix_from_quaternion.
+template <typename T>
+void matrices_from_quaternions(const T* q_wxyz, T* m_rows, std::size_t n) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    const Matrix3<T> m = matrix_from_quaternion(
+        Quaternion<T>(q_wxyz[4 * i], q_wxyz[4 * i + 1], q_wxyz[4 * i + 2], q_wxyz[4 * i + 3]));
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) m_rows[9 * i + 3 * r + c] = m(r, c);
+    }
+  }
+}
+
+/// Quaternions ^A_B q (4n, scalar first) of n rotation matrices ^A_B M (9n, each row by row), by
+/// quaternion_from_matrix_unchecked: the matrices are not validated and the results not
+/// normalised (unit to a few ε for an orthonormal input).
+template <typename T>
+void quaternions_from_matrices(const T* m_rows, T* q_wxyz, std::size_t n) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Map<const Eigen::Matrix<T, 3, 3, Eigen::RowMajor>> m(m_rows + 9 * i);
+    const Quaternion<T> q = quaternion_from_matrix_unchecked(Matrix3<T>(m));
+    q_wxyz[4 * i] = q.w();
+    q_wxyz[4 * i + 1] = q.x();
+    q_wxyz[4 * i + 2] = q.y();
+    q_wxyz[4 * i + 3] = q.z();
+  }
+}
+
 /// Frame quaternions (4n, scalar first) of n sets of Euler angles (3n); see quaternion_from_euler.
 /// Angles must be finite (not checked).
 template <typename T>
@@ -210,6 +254,83 @@ void quaternions_from_euler(const T* angles, T* q_wxyz, std::size_t n, EulerSequ
     q_wxyz[4 * i + 1] = q.x();
     q_wxyz[4 * i + 2] = q.y();
     q_wxyz[4 * i + 3] = q.z();
+  }
+}
+
+// Eigen forms. A 3 × N matrix (Matrix3X, or a Map of a buffer) holds one vector per column: the
+// AoS layout x0 y0 z0 x1 …; an N × 3 matrix (column-major) holds one per row: the SoA layout, x
+// then y then z. A 4 × N matrix holds one quaternion (w x y z) per column. Any unit-inner-stride
+// block binds (Eigen::Ref); sizes that differ throw Error(size_mismatch), before anything is
+// written.
+
+template <typename T>
+using Matrix3X = Eigen::Matrix<T, 3, Eigen::Dynamic>;
+template <typename T>
+using MatrixX3 = Eigen::Matrix<T, Eigen::Dynamic, 3>;
+template <typename T>
+using Matrix4X = Eigen::Matrix<T, 4, Eigen::Dynamic>;
+
+namespace detail {
+template <typename T>
+struct non_deduced {
+  using type = T;
+};
+template <typename T>
+using non_deduced_t = typename non_deduced<T>::type;
+
+inline void require_same_size(Eigen::Index a, Eigen::Index b, const char* what) {
+  if (a != b) {
+    throw Error(ErrorCode::size_mismatch, std::string(what) + ": " + std::to_string(a) + " in, " +
+                                              std::to_string(b) + " out (they must be equal)");
+  }
+}
+}  // namespace detail
+
+/// out.col(i) = ^A_B q · in.col(i) (coordinates in A → in B), for 3 × N matrices; as the pointer
+/// form when the columns are contiguous, column by column otherwise. `in` and `out` may be one.
+template <typename T>
+void transform_columns(const Quaternion<T>& q_A_B, const detail::non_deduced_t<Eigen::Ref<const Matrix3X<T>>>& in,
+                       detail::non_deduced_t<Eigen::Ref<Matrix3X<T>>> out) {
+  detail::require_same_size(in.cols(), out.cols(), "transform_columns: numbers of columns differ");
+  if (in.outerStride() == 3 && out.outerStride() == 3) {
+    transform_vectors(q_A_B, in.data(), out.data(), static_cast<std::size_t>(in.cols()));
+    return;
+  }
+  const Matrix3<T> m = matrix_from_quaternion(q_A_B);
+  for (Eigen::Index i = 0; i < in.cols(); ++i) out.col(i) = m * in.col(i);
+}
+
+/// out.row(i) = (^A_B q · in.row(i)ᵀ)ᵀ for N × 3 column-major matrices (the SoA layout).
+template <typename T>
+void transform_rows(const Quaternion<T>& q_A_B, const detail::non_deduced_t<Eigen::Ref<const MatrixX3<T>>>& in,
+                    detail::non_deduced_t<Eigen::Ref<MatrixX3<T>>> out) {
+  detail::require_same_size(in.rows(), out.rows(), "transform_rows: numbers of rows differ");
+  transform_vectors(q_A_B, in.col(0).data(), in.col(1).data(), in.col(2).data(), out.col(0).data(),
+                    out.col(1).data(), out.col(2).data(), static_cast<std::size_t>(in.rows()));
+}
+
+/// out.col(i) = q.col(i) ⊗ in.col(i) ⊗ q.col(i)*: one unit quaternion per vector (4 × N, w x y z;
+/// a Matrix4X, a Map, or any 4-row expression, the scalar type taken from it).
+template <typename DerivedQ, typename T = typename DerivedQ::Scalar>
+void transform_columns(const Eigen::MatrixBase<DerivedQ>& quaternions,
+                       const detail::non_deduced_t<Eigen::Ref<const Matrix3X<T>>>& in,
+                       detail::non_deduced_t<Eigen::Ref<Matrix3X<T>>> out) {
+  static_assert(DerivedQ::RowsAtCompileTime == 4 || DerivedQ::RowsAtCompileTime == Eigen::Dynamic,
+                "transform_columns: the quaternions are the columns of a 4 x N matrix (w x y z)");
+  if (quaternions.rows() != 4) {
+    throw Error(ErrorCode::size_mismatch, "transform_columns: quaternions need 4 rows (w x y z), got " +
+                                              std::to_string(quaternions.rows()));
+  }
+  const Eigen::Ref<const Matrix4X<T>> q_wxyz(quaternions.derived());
+  detail::require_same_size(q_wxyz.cols(), in.cols(), "transform_columns: quaternions and vectors differ in number");
+  detail::require_same_size(in.cols(), out.cols(), "transform_columns: numbers of columns differ");
+  if (q_wxyz.outerStride() == 4 && in.outerStride() == 3 && out.outerStride() == 3) {
+    transform_vectors(q_wxyz.data(), in.data(), out.data(), static_cast<std::size_t>(in.cols()));
+    return;
+  }
+  for (Eigen::Index i = 0; i < in.cols(); ++i) {
+    const auto c = q_wxyz.col(i);
+    out.col(i) = transform(Quaternion<T>(c(0), c(1), c(2), c(3)), Vector3<T>(in.col(i)));
   }
 }
 

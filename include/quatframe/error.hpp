@@ -25,6 +25,7 @@ enum class ErrorCode {
   too_few,           ///< not enough data: no rotations to average, a zero total weight, one spline key
   bad_weight,        ///< a weight that is negative, NaN or infinite
   not_increasing,    ///< spline key times that are not strictly increasing
+  size_mismatch,     ///< batch arrays (Eigen maps) whose numbers of columns or rows differ
 };
 
 /// Thrown for bad input. `what()` is one sentence that says what was wrong and its value.
