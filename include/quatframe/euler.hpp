@@ -96,34 +96,60 @@ T wrap_pi(T a) {
 }  // namespace detail
 
 namespace detail {
+/// The frame quaternion of the turns about the axes A, B, C in the order of the product (see
+/// quaternion_from_euler_unchecked), from the cosines and sines of their half-angles. The axes are template
+/// arguments so that every index below is a constant: the arrays live in registers, with no
+/// stores and reloads through the stack (which cost float a store-forwarding stall per call).
+template <int A, int B, int C, typename T>
+EIGEN_ALWAYS_INLINE Quaternion<T> quaternion_from_half_angles(const T& ca, const T& sa, const T& cb, const T& sb,
+                                                              const T& cc, const T& sc) {
+  // p = (ca + sa·e_A) ⊗ (cb + sb·e_B), A ≠ B: e_A ⊗ e_B = ±e_k, + when B follows A in x y z.
+  const T pw = ca * cb;
+  T pv[3] = {T(0), T(0), T(0)};
+  pv[A] = sa * cb;
+  pv[B] = ca * sb;
+  pv[3 - A - B] = (B == (A + 1) % 3) ? sa * sb : -(sa * sb);
+  // r = p ⊗ (cc + sc·e_C) = (pw·cc − p_C·sc, cc·pv + sc·pw·e_C + sc·(pv × e_C)).
+  constexpr int c1 = (C + 1) % 3, c2 = (C + 2) % 3;
+  T rv[3] = {T(0), T(0), T(0)};
+  rv[C] = cc * pv[C] + sc * pw;
+  rv[c1] = cc * pv[c1] + sc * pv[c2];
+  rv[c2] = cc * pv[c2] - sc * pv[c1];
+  const T rw = pw * cc - pv[C] * sc;
+  return Quaternion<T>(rw, -rv[0], -rv[1], -rv[2]);
+}
+
 /// quaternion_from_euler without the finiteness check (the batch kernel's inner step).
 template <typename T>
 EIGEN_ALWAYS_INLINE Quaternion<T> quaternion_from_euler_unchecked(const T* angles, EulerSequence sequence,
                                                                    EulerFrame frame) {
-  using std::cos;
-  using std::sin;
   // The active quaternion of ^B_A M is e₀ ⊗ e₁ ⊗ e₂ (intrinsic; extrinsic: e₂ ⊗ e₁ ⊗ e₀) with
   // eᵢ = (cos αᵢ/2, sin αᵢ/2 · axisᵢ); the frame rotation ^A_B q is its conjugate. Written out
-  // for the sparse factors instead of two general products.
+  // for the sparse factors instead of two general products, one instance per axis triple (a
+  // jump on a run-time sequence; folded away when the sequence is a constant).
   const bool intrinsic = frame == EulerFrame::intrinsic;
   const int first = intrinsic ? 0 : 2, last = intrinsic ? 2 : 0;
   const int a = sequence.axis(first), b = sequence.axis(1), c = sequence.axis(last);
-  const T ha = angles[first] / T(2), hb = angles[1] / T(2), hc = angles[last] / T(2);
-  const T ca = cos(ha), sa = sin(ha), cb = cos(hb), sb = sin(hb), cc = cos(hc), sc = sin(hc);
-  // p = (ca + sa·e_a) ⊗ (cb + sb·e_b), a ≠ b: e_a ⊗ e_b = ±e_k, + when b follows a in x y z.
-  const T pw = ca * cb;
-  T pv[3] = {T(0), T(0), T(0)};
-  pv[a] = sa * cb;
-  pv[b] = ca * sb;
-  pv[3 - a - b] = (b == (a + 1) % 3) ? sa * sb : -(sa * sb);
-  // r = p ⊗ (cc + sc·e_c) = (pw·cc − p_c·sc, cc·pv + sc·pw·e_c + sc·(pv × e_c)).
-  const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-  T rv[3] = {T(0), T(0), T(0)};
-  rv[c] = cc * pv[c] + sc * pw;
-  rv[c1] = cc * pv[c1] + sc * pv[c2];
-  rv[c2] = cc * pv[c2] - sc * pv[c1];
-  const T rw = pw * cc - pv[c] * sc;
-  return Quaternion<T>(rw, -rv[0], -rv[1], -rv[2]);
+  T ca, sa, cb, sb, cc, sc;  // before the jump: one sincos each, shared by every case
+  sin_cos(T(angles[first] / T(2)), sa, ca);
+  sin_cos(T(angles[1] / T(2)), sb, cb);
+  sin_cos(T(angles[last] / T(2)), sc, cc);
+  switch (9 * a + 3 * b + c) {
+    // Tait–Bryan
+    case 9 * 0 + 3 * 1 + 2: return quaternion_from_half_angles<0, 1, 2>(ca, sa, cb, sb, cc, sc);
+    case 9 * 0 + 3 * 2 + 1: return quaternion_from_half_angles<0, 2, 1>(ca, sa, cb, sb, cc, sc);
+    case 9 * 1 + 3 * 0 + 2: return quaternion_from_half_angles<1, 0, 2>(ca, sa, cb, sb, cc, sc);
+    case 9 * 1 + 3 * 2 + 0: return quaternion_from_half_angles<1, 2, 0>(ca, sa, cb, sb, cc, sc);
+    case 9 * 2 + 3 * 0 + 1: return quaternion_from_half_angles<2, 0, 1>(ca, sa, cb, sb, cc, sc);
+    case 9 * 2 + 3 * 1 + 0: return quaternion_from_half_angles<2, 1, 0>(ca, sa, cb, sb, cc, sc);
+    // proper Euler
+    case 9 * 0 + 3 * 1 + 0: return quaternion_from_half_angles<0, 1, 0>(ca, sa, cb, sb, cc, sc);
+    case 9 * 0 + 3 * 2 + 0: return quaternion_from_half_angles<0, 2, 0>(ca, sa, cb, sb, cc, sc);
+    case 9 * 1 + 3 * 0 + 1: return quaternion_from_half_angles<1, 0, 1>(ca, sa, cb, sb, cc, sc);
+    case 9 * 1 + 3 * 2 + 1: return quaternion_from_half_angles<1, 2, 1>(ca, sa, cb, sb, cc, sc);
+    case 9 * 2 + 3 * 0 + 2: return quaternion_from_half_angles<2, 0, 2>(ca, sa, cb, sb, cc, sc);
+    default: return quaternion_from_half_angles<2, 1, 2>(ca, sa, cb, sb, cc, sc);  // zyz: EulerSequence holds no other
+  }
 }
 }  // namespace detail
 

@@ -69,6 +69,30 @@ T constant(long double c) {
 }
 
 /// True when x is neither NaN nor infinite (generic: inf − inf and NaN compare unequal).
+/// sin x and cos x in one call where the C library has sincos (glibc: double, float, long
+/// double), else std::sin and std::cos (or the T's own, found by argument-dependent lookup). The
+/// compiler merges a sin and a cos of one x by itself only sometimes (not inside a switch of
+/// inlined cases, measured: 2× slower there).
+template <typename T>
+inline void sin_cos(const T& x, T& s, T& c) {
+#if defined(__GNUC__) && defined(__GLIBC__)
+  if constexpr (std::is_same_v<T, double>) {
+    __builtin_sincos(x, &s, &c);
+    return;
+  } else if constexpr (std::is_same_v<T, float>) {
+    __builtin_sincosf(x, &s, &c);
+    return;
+  } else if constexpr (std::is_same_v<T, long double>) {
+    __builtin_sincosl(x, &s, &c);
+    return;
+  }
+#endif
+  using std::cos;
+  using std::sin;
+  s = sin(x);
+  c = cos(x);
+}
+
 template <typename T>
 bool is_finite(const T& x) {
   if constexpr (std::is_arithmetic_v<T>) {
