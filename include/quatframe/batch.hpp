@@ -202,9 +202,39 @@ void euler_from_quaternions(const T* q_wxyz, T* angles, std::size_t n, EulerSequ
 
 /// out[i] = a[i] ⊗ b[i] for n pairs of quaternions (4n each, scalar first): with a[i] = ^A_B q and
 /// b[i] = ^B_C q, out[i] = ^A_C q. `out` may be `a` or `b`.
+/// With AVX (double): one quaternion per 256-bit register, explicitly, because what GCC 12 makes
+/// of the plain loop with AVX-512 (two quaternions per unaligned 512-bit access) runs at half
+/// the memory bandwidth once the arrays leave the cache (measured at N = 1e6: 180 against
+/// 400 million per second for 64-byte aligned arrays or 256-bit code).
 template <typename T>
 void compose_rotations(const T* a_wxyz, const T* b_wxyz, T* out_wxyz, std::size_t n) noexcept {
-  for (std::size_t i = 0; i < n; ++i) {
+  std::size_t first = 0;
+#if defined(__AVX__)
+  if constexpr (std::is_same_v<T, double>) {
+    // c = aw·b + ax·(−bx, bw, −bz, by) + ay·(−by, bz, bw, −bx) + az·(−bz, −by, bx, bw): the terms
+    // in the order of operator*, each sign folded into the broadcast factor.
+    const __m256d sx = _mm256_setr_pd(-1, 1, -1, 1), sy = _mm256_setr_pd(-1, 1, 1, -1),
+                  sz = _mm256_setr_pd(-1, -1, 1, 1);
+    for (; first < n; ++first) {
+      const T* a = a_wxyz + 4 * first;
+      const __m256d b = _mm256_loadu_pd(b_wxyz + 4 * first);
+      const __m256d b_x = _mm256_permute_pd(b, 0x5);                 // bx bw bz by
+      const __m256d b_y = _mm256_permute2f128_pd(b, b, 0x1);         // by bz bw bx
+      const __m256d b_z = _mm256_permute_pd(b_y, 0x5);               // bz by bx bw
+      const __m256d fw = _mm256_broadcast_sd(a), fx = _mm256_mul_pd(_mm256_broadcast_sd(a + 1), sx),
+                    fy = _mm256_mul_pd(_mm256_broadcast_sd(a + 2), sy), fz = _mm256_mul_pd(_mm256_broadcast_sd(a + 3), sz);
+#if defined(__FMA__)
+      const __m256d c = _mm256_fmadd_pd(fz, b_z, _mm256_fmadd_pd(fy, b_y, _mm256_fmadd_pd(fx, b_x, _mm256_mul_pd(fw, b))));
+#else
+      const __m256d c = _mm256_add_pd(
+          _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(fw, b), _mm256_mul_pd(fx, b_x)), _mm256_mul_pd(fy, b_y)),
+          _mm256_mul_pd(fz, b_z));
+#endif
+      _mm256_storeu_pd(out_wxyz + 4 * first, c);
+    }
+  }
+#endif
+  for (std::size_t i = first; i < n; ++i) {
     const Quaternion<T> a(a_wxyz[4 * i], a_wxyz[4 * i + 1], a_wxyz[4 * i + 2], a_wxyz[4 * i + 3]);
     const Quaternion<T> b(b_wxyz[4 * i], b_wxyz[4 * i + 1], b_wxyz[4 * i + 2], b_wxyz[4 * i + 3]);
     const Quaternion<T> c = a * b;
