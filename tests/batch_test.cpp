@@ -194,6 +194,25 @@ TEST(Batch, ComposeAndMatrixConversionsEqualTheScalarFunctions) {
   EXPECT_EQ(a, ab);
 }
 
+TEST(Batch, ComposeInFloatEqualsTheScalarProduct) {
+  using QF = quatframe::Quaternion<float>;
+  std::mt19937_64 rng(23);
+  const std::size_t count = 19;
+  std::vector<float> a(4 * count), b(4 * count), ab(4 * count);
+  for (auto* v : {&a, &b}) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const QF q = quatframe::random_rotation(rng).cast<float>();
+      for (int k = 0; k < 4; ++k) (*v)[4 * i + k] = q.wxyz()(k);
+    }
+  }
+  quatframe::compose_rotations(a.data(), b.data(), ab.data(), count);
+  const float tol = same_as_scalar > 0 ? 4 * std::numeric_limits<float>::epsilon() : 0.0f;
+  for (std::size_t i = 0; i < count; ++i) {
+    const QF want = QF(a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]) * QF(b[4 * i], b[4 * i + 1], b[4 * i + 2], b[4 * i + 3]);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(ab[4 * i + k], want.wxyz()(k), tol) << i << " " << k;
+  }
+}
+
 TEST(Batch, EigenFormsColumnsRowsAndStridedBlocks) {
   std::mt19937_64 rng(22);
   const Q q = quatframe::random_rotation(rng);

@@ -202,7 +202,7 @@ void euler_from_quaternions(const T* q_wxyz, T* angles, std::size_t n, EulerSequ
 
 /// out[i] = a[i] ⊗ b[i] for n pairs of quaternions (4n each, scalar first): with a[i] = ^A_B q and
 /// b[i] = ^B_C q, out[i] = ^A_C q. `out` may be `a` or `b`.
-/// With AVX (double): one quaternion per 256-bit register, explicitly, because what GCC 12 makes
+/// With AVX: one quaternion per 256-bit (double) or 128-bit (float) register, explicitly, because what GCC 12 makes
 /// of the plain loop with AVX-512 (two quaternions per unaligned 512-bit access) runs at half
 /// the memory bandwidth once the arrays leave the cache (measured at N = 1e6: 180 against
 /// 400 million per second for 64-byte aligned arrays or 256-bit code).
@@ -231,6 +231,24 @@ void compose_rotations(const T* a_wxyz, const T* b_wxyz, T* out_wxyz, std::size_
           _mm256_mul_pd(fz, b_z));
 #endif
       _mm256_storeu_pd(out_wxyz + 4 * first, c);
+    }
+  } else if constexpr (std::is_same_v<T, float>) {  // the same in one 128-bit register
+    const __m128 sx = _mm_setr_ps(-1, 1, -1, 1), sy = _mm_setr_ps(-1, 1, 1, -1), sz = _mm_setr_ps(-1, -1, 1, 1);
+    for (; first < n; ++first) {
+      const T* a = a_wxyz + 4 * first;
+      const __m128 b = _mm_loadu_ps(b_wxyz + 4 * first);
+      const __m128 b_x = _mm_permute_ps(b, _MM_SHUFFLE(2, 3, 0, 1));  // bx bw bz by
+      const __m128 b_y = _mm_permute_ps(b, _MM_SHUFFLE(1, 0, 3, 2));  // by bz bw bx
+      const __m128 b_z = _mm_permute_ps(b, _MM_SHUFFLE(0, 1, 2, 3));  // bz by bx bw
+      const __m128 fw = _mm_broadcast_ss(a), fx = _mm_mul_ps(_mm_broadcast_ss(a + 1), sx),
+                   fy = _mm_mul_ps(_mm_broadcast_ss(a + 2), sy), fz = _mm_mul_ps(_mm_broadcast_ss(a + 3), sz);
+#if defined(__FMA__)
+      const __m128 c = _mm_fmadd_ps(fz, b_z, _mm_fmadd_ps(fy, b_y, _mm_fmadd_ps(fx, b_x, _mm_mul_ps(fw, b))));
+#else
+      const __m128 c =
+          _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(fw, b), _mm_mul_ps(fx, b_x)), _mm_mul_ps(fy, b_y)), _mm_mul_ps(fz, b_z));
+#endif
+      _mm_storeu_ps(out_wxyz + 4 * first, c);
     }
   }
 #endif
