@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <math.h>  // glibc's sincos (a GNU extension, declared with _GNU_SOURCE)
 #include <charconv>
 #include <limits>
 #include <string>
@@ -75,15 +76,15 @@ T constant(long double c) {
 /// inlined cases, measured: 2× slower there).
 template <typename T>
 inline void sin_cos(const T& x, T& s, T& c) {
-#if defined(__GNUC__) && defined(__GLIBC__)
+#if defined(__GLIBC__) && defined(_GNU_SOURCE)
   if constexpr (std::is_same_v<T, double>) {
-    __builtin_sincos(x, &s, &c);
+    ::sincos(x, &s, &c);
     return;
   } else if constexpr (std::is_same_v<T, float>) {
-    __builtin_sincosf(x, &s, &c);
+    ::sincosf(x, &s, &c);
     return;
   } else if constexpr (std::is_same_v<T, long double>) {
-    __builtin_sincosl(x, &s, &c);
+    ::sincosl(x, &s, &c);
     return;
   }
 #endif
