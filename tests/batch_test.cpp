@@ -184,8 +184,11 @@ TEST(Batch, ComposeAndMatrixConversionsEqualTheScalarFunctions) {
     const Q qa(a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]), qb(b[4 * i], b[4 * i + 1], b[4 * i + 2], b[4 * i + 3]);
     EXPECT_TRUE(qf_test::near_quat(Q(ab[4 * i], ab[4 * i + 1], ab[4 * i + 2], ab[4 * i + 3]), qa * qb, same_as_scalar));
     const quatframe::Matrix3<double> want = quatframe::matrix_from_quaternion(qa);
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) EXPECT_NEAR(m[9 * i + 3 * r + c], want(r, c), same_as_scalar) << "row by row";
+    for (std::size_t r = 0; r < 3; ++r) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        EXPECT_NEAR(m[9 * i + 3 * r + c], want(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)), same_as_scalar)
+            << "row by row";
+      }
     }
     EXPECT_TRUE(qf_test::same_rotation(Q(back[4 * i], back[4 * i + 1], back[4 * i + 2], back[4 * i + 3]), qa, 8 * eps));
   }

@@ -270,9 +270,7 @@ void matrices_from_quaternions(const T* q_wxyz, T* m_rows, std::size_t n) noexce
   for (std::size_t i = 0; i < n; ++i) {
     const Matrix3<T> m = matrix_from_quaternion(
         Quaternion<T>(q_wxyz[4 * i], q_wxyz[4 * i + 1], q_wxyz[4 * i + 2], q_wxyz[4 * i + 3]));
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) m_rows[9 * i + 3 * r + c] = m(r, c);
-    }
+    Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(m_rows + 9 * i) = m;
   }
 }
 
