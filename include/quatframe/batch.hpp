@@ -192,10 +192,7 @@ void euler_from_quaternions(const T* q_wxyz, T* angles, std::size_t n, EulerSequ
   }
   for (; i < n; ++i) {
     const T* q = q_wxyz + 4 * i;
-    T y[3], x[3], half[3];
-    detail::euler_half_angles(q[0], q[1], q[2], q[3], plan, y, x);
-    detail::atan2_n<3>(y, x, half);
-    const bool lock = detail::euler_finish(plan, x[2], y[2], half, lock_tolerance, angles + 3 * i);
+    const bool lock = detail::euler_one(q[0], q[1], q[2], q[3], plan, lock_tolerance, angles + 3 * i);
     if (gimbal_lock != nullptr) gimbal_lock[i] = lock;
   }
 }

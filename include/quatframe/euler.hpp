@@ -249,6 +249,16 @@ EIGEN_ALWAYS_INLINE bool euler_finish(const EulerPlan& plan, const T& ab, const 
   return lock;
 }
 
+/// Both halves for one quaternion (w, x, y, z): the angles into `angles`, returns the lock flag.
+template <typename T>
+EIGEN_ALWAYS_INLINE bool euler_one(const T& w, const T& x, const T& y, const T& z, const EulerPlan& plan,
+                                   const T& lock_tolerance, T* angles) {
+  T ys[3], xs[3], half[3];
+  euler_half_angles(w, x, y, z, plan, ys, xs);
+  atan2_n<3>(ys, xs, half);
+  return euler_finish(plan, xs[2], ys[2], half, lock_tolerance, angles);
+}
+
 }  // namespace detail
 
 /// The Euler angles of a unit ^A_B q (not checked) for `sequence` and `frame`, such that
@@ -261,12 +271,9 @@ EIGEN_ALWAYS_INLINE bool euler_finish(const EulerPlan& plan, const T& ab, const 
 template <typename T>
 EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence sequence, EulerFrame frame,
                                      const T& lock_tolerance = gimbal_lock_tolerance<T>()) {
-  const detail::EulerPlan plan(sequence, frame);
-  T y[3], x[3], half[3];
-  detail::euler_half_angles(q_A_B.w(), q_A_B.x(), q_A_B.y(), q_A_B.z(), plan, y, x);
-  detail::atan2_n<3>(y, x, half);
   Vector3<T> out;
-  const bool lock = detail::euler_finish(plan, x[2], y[2], half, lock_tolerance, out.data());
+  const bool lock = detail::euler_one(q_A_B.w(), q_A_B.x(), q_A_B.y(), q_A_B.z(), detail::EulerPlan(sequence, frame),
+                                      lock_tolerance, out.data());
   return {out, sequence, frame, lock};
 }
 

@@ -186,8 +186,7 @@ Eigen::Matrix<T, N, 1> unit_direction(const Eigen::Matrix<T, N, 1>& v) {
 }
 
 /// sin(t)/t from t and sin t, accurate at and near t = 0 (Taylor series below t² ≤ √ε, where its
-/// error is < ε²). Callers that also need cos t compute sin t and cos t side by side, which the
-/// compiler turns into one sincos call.
+/// error is < ε²), for callers that have sin t already (from sin_cos, with cos t).
 template <typename T>
 T sinc_given(const T& t, const T& sin_t) {
   using std::sqrt;
@@ -215,7 +214,8 @@ Quaternion<T> exp(const Quaternion<T>& q) {
   const Vector3<T> v = q.vec();
   const T angle = detail::fast_norm(v);
   const T scale = exp(q.w());
-  const T sine = sin(angle), cosine = cos(angle);
+  T sine, cosine;
+  detail::sin_cos(angle, sine, cosine);
   return Quaternion<T>(scale * cosine, (scale * detail::sinc_given(angle, sine)) * v);
 }
 
