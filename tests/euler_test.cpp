@@ -125,23 +125,54 @@ TEST(Euler, GimbalLockEverySequenceBothSingularities) {
 }
 
 TEST(Euler, NearGimbalLockStillRebuildsToFullPrecision) {
+  // The lock is reported within gimbal_lock_tolerance (1e-7 rad, scipy's threshold) with its
+  // distance, but no angle changes for it: they rebuild the rotation to a few ε all the same.
   std::mt19937_64 rng(10);
   std::uniform_real_distribution<double> u(-pi, pi);
   for (const Case& c : all_cases()) {
     const auto seq = EulerSequence::parse(c.name);
     const double lock = seq.is_proper() ? 0.0 : pi / 2;
-    for (double delta : {1e-13, 1e-11, 1e-9, 1e-7, 1e-5}) {
+    for (double delta : {1e-13, 1e-11, 1e-9, 3e-8, 3e-7, 1e-5}) {
       for (double middle : {lock + delta, seq.is_proper() ? pi - delta : -lock + delta}) {
         const V a(u(rng), middle, u(rng));
         const M ref = reference_A_B(a, seq, c.frame);
         const auto e =
             quatframe::euler_from_quaternion(quatframe::quaternion_from_euler(a, seq, c.frame), seq, c.frame);
-        EXPECT_FALSE(e.gimbal_lock) << label(c) << " delta " << delta;
+        EXPECT_EQ(e.gimbal_lock, delta < 1e-7) << label(c) << " delta " << delta;
+        EXPECT_FALSE(e.third_zeroed) << label(c) << " delta " << delta;
+        // The middle angle itself carries ~2e-16 of rounding (and √ε-size error from the
+        // quaternion's rounding near the lock): the distance is the input's to that.
+        EXPECT_NEAR(e.lock_distance, delta, 4e-16 + 2e-8 * std::sqrt(delta)) << label(c) << " delta " << delta;
         EXPECT_TRUE(qf_test::near_mat(reference_A_B(e.angles, seq, c.frame), ref, 16 * eps))
             << label(c) << " " << delta;
       }
     }
+    // A wider tolerance flags more, and still changes no angle.
+    const V a(0.3, lock - 1e-4, 0.7);
+    const Q q = quatframe::quaternion_from_euler(a, seq, c.frame);
+    const auto strict = quatframe::euler_from_quaternion(q, seq, c.frame);
+    const auto wide = quatframe::euler_from_quaternion(q, seq, c.frame, 1e-3);
+    EXPECT_FALSE(strict.gimbal_lock);
+    EXPECT_TRUE(wide.gimbal_lock) << label(c);
+    EXPECT_EQ(strict.angles, wide.angles);
   }
+}
+
+TEST(Euler, GimbalLockOfAQuaternionComputedElsewhere) {
+  // scipy 1.10: Rotation.from_euler('ZYX', [0.3, pi/2, 0.7]).as_quat() = (x, y, z, w)
+  // (0.14048043101898117, 0.6930117232058352, -0.1404804310189811, 0.6930117232058353); the
+  // frame rotation is its conjugate, scalar first. Its middle angle is 1.5e-8 from the lock in
+  // double arithmetic, outside the 2ε band where the third angle is zeroed.
+  const Q q(0.6930117232058353, -0.14048043101898117, -0.6930117232058352, 0.1404804310189811);
+  const auto e = quatframe::euler_from_quaternion(q, EulerSequence::zyx(), EulerFrame::intrinsic);
+  EXPECT_TRUE(e.gimbal_lock);
+  EXPECT_FALSE(e.third_zeroed);
+  EXPECT_GT(e.lock_distance, 1e-9);
+  EXPECT_LT(e.lock_distance, 1e-7);
+  // Only the difference of first and third is determined at pitch +90°: 0.3 − 0.7.
+  EXPECT_NEAR(e.angles(0) - e.angles(2), 0.3 - 0.7, 1e-8);
+  EXPECT_TRUE(qf_test::same_rotation(
+      quatframe::quaternion_from_euler(e.angles, EulerSequence::zyx(), EulerFrame::intrinsic), q, 8 * eps));
 }
 
 TEST(Euler, SeedSequenceAndExtrinsicEquivalence) {

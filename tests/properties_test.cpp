@@ -108,7 +108,8 @@ void check_euler_round_trip() {
   }
   RC_ASSERT(std::abs(e.angles(0)) <= T(EIGEN_PI));
   RC_ASSERT(std::abs(e.angles(2)) <= T(EIGEN_PI));
-  if (e.gimbal_lock) RC_ASSERT(e.angles(2) == T(0));
+  if (e.third_zeroed) RC_ASSERT(e.angles(2) == T(0));
+  RC_ASSERT(e.gimbal_lock == (e.lock_distance <= quatframe::gimbal_lock_tolerance<T>()));
   const auto back = FrameRotation<B, A, T>::from_euler(e.angles, seq, frame);
   RC_ASSERT(same_rotation(back.quaternion(), r.quaternion(), 16 * eps<T>()));
 }

@@ -163,16 +163,16 @@ void transform_vectors(const T* q_wxyz, const T* in_xyz, T* out_xyz, std::size_t
 }
 
 /// Euler angles (3n, in sequence order) of n unit quaternions ^A_B q (4n, scalar first); see
-/// euler_from_quaternion for the ranges and the gimbal-lock rule. `gimbal_lock` (n flags) may be null.
+/// euler_from_quaternion for the ranges and the gimbal-lock rule. `gimbal_lock` (n flags) may be
+/// null; a flag is set when the middle angle is within `lock_tolerance` (radians) of its lock.
 /// Blocks of 8 (double) or 16 (float) quaternions share their 3 × 8 or 3 × 16 atan2 calls,
 /// which with SLEEF run in SIMD registers (detail::atan2_n; the tail goes one at a time). The
 /// results are those of euler_from_quaternion on each quaternion to within an ulp: SLEEF's atan2
 /// is within 1 ulp of the true angle, libm's (one at a time) within 0.5.
 template <typename T>
 void euler_from_quaternions(const T* q_wxyz, T* angles, std::size_t n, EulerSequence sequence, EulerFrame frame,
-                            bool* gimbal_lock = nullptr) noexcept {
+                            bool* gimbal_lock = nullptr, T lock_tolerance = gimbal_lock_tolerance<T>()) noexcept {
   const detail::EulerPlan plan(sequence, frame);
-  const T lock_tolerance = gimbal_lock_tolerance<T>();
   constexpr std::size_t block = 64 / sizeof(T);
   std::size_t i = 0;
   for (; i + block <= n; i += block) {
@@ -186,13 +186,14 @@ void euler_from_quaternions(const T* q_wxyz, T* angles, std::size_t n, EulerSequ
     detail::atan2_n<3 * block>(y, x, half);
     for (std::size_t e = 0; e < block; ++e) {
       const T he[3] = {half[3 * e], half[3 * e + 1], half[3 * e + 2]};
-      const bool lock = detail::euler_finish(plan, x[3 * e + 2], y[3 * e + 2], he, lock_tolerance, angles + 3 * (i + e));
+      const bool lock =
+          detail::euler_finish(plan, x[3 * e + 2], y[3 * e + 2], he, lock_tolerance, angles + 3 * (i + e)).lock;
       if (gimbal_lock != nullptr) gimbal_lock[i + e] = lock;
     }
   }
   for (; i < n; ++i) {
     const T* q = q_wxyz + 4 * i;
-    const bool lock = detail::euler_one(q[0], q[1], q[2], q[3], plan, lock_tolerance, angles + 3 * i);
+    const bool lock = detail::euler_one(q[0], q[1], q[2], q[3], plan, lock_tolerance, angles + 3 * i).lock;
     if (gimbal_lock != nullptr) gimbal_lock[i] = lock;
   }
 }

@@ -72,16 +72,25 @@ class EulerSequence {
 
 /// Three Euler angles (radians), each with the axis of the same position in `sequence`.
 /// Ranges from euler_from_quaternion: first and third in (−π, π]; middle in [−π/2, π/2]
-/// (Tait–Bryan) or [0, π] (proper). `gimbal_lock` is true when the middle angle is at its
-/// singular value (±π/2, or 0 / π) within gimbal_lock_tolerance(): then only the sum or the
-/// difference of first and third is determined, the third is set to 0 and the first carries
-/// the whole turn.
+/// (Tait–Bryan) or [0, π] (proper). Near a gimbal lock (the middle angle near ±π/2, or 0 / π)
+/// only the sum or the difference of first and third is well determined: an error e in the
+/// input moves each of them by about e / lock_distance.
 template <typename T>
 struct EulerAngles {
   Vector3<T> angles;
   EulerSequence sequence;
   EulerFrame frame;
+  /// The middle angle is within the lock tolerance of its singular value (lock_distance ≤
+  /// tolerance; default gimbal_lock_tolerance(), scipy's 1e-7 rad). A report only: the angles
+  /// are still the ones that rebuild the rotation to a few ε.
   bool gimbal_lock;
+  /// |middle angle − its nearest singular value| in radians (0 … π/2); absolute error ≈ 2ε.
+  T lock_distance;
+  /// At the lock to rounding (a half-angle term of Bernardes & Viollet ≤ 2ε, i.e. lock_distance
+  /// ≲ 4ε), where first and third cannot be told apart at all: the third is set to exactly 0,
+  /// the middle to its singular value, and the first carries the whole turn. This moves the
+  /// rotation by at most ≈ 4ε, so it costs nothing.
+  bool third_zeroed;
 };
 
 namespace detail {
@@ -210,18 +219,37 @@ EIGEN_ALWAYS_INLINE void euler_half_angles(const T& w, const T& x, const T& y, c
   y_out[2] = cd, x_out[2] = ab;  // half the middle angle
 }
 
+/// Where the third angle is set to 0: a half-angle term at most 2ε (the lock itself, to rounding).
+template <typename T>
+T gimbal_snap_tolerance() {
+  using Real = typename Eigen::NumTraits<T>::Real;
+  return T(Real(2) * Eigen::NumTraits<Real>::epsilon());
+}
+
+/// What euler_finish finds about the lock.
+template <typename T>
+struct LockReport {
+  bool lock;         ///< lock_distance ≤ the report tolerance
+  bool snapped;      ///< third angle set to 0 (see EulerAngles::third_zeroed)
+  T distance;        ///< the middle angle's distance from its singular value, radians
+};
+
 /// The method's second half: the angles in the caller's order from the three atan2 values
 /// (`half` = {atan2(b, a), atan2(d, c), atan2(cd, ab)}) and the two norms (x_in[2], y_in[2] of
-/// euler_half_angles). Returns whether q is at a gimbal lock.
+/// euler_half_angles). Returns what it found about the gimbal lock (`lock_tolerance` is the
+/// report tolerance, radians).
 template <typename T>
-EIGEN_ALWAYS_INLINE bool euler_finish(const EulerPlan& plan, const T& ab, const T& cd, const T (&half)[3],
-                                      const T& lock_tolerance, T* angles) {
+EIGEN_ALWAYS_INLINE LockReport<T> euler_finish(const EulerPlan& plan, const T& ab, const T& cd, const T (&half)[3],
+                                               const T& lock_tolerance, T* angles) {
   const T pi = constant<T>(3.141592653589793238462643383279502884L);
+  // half[2] = atan2(cd, ab) ∈ [0, π/2] is half the (unshifted) middle angle; the locks are at 0 and π/2.
+  const T twice = T(2) * half[2];
+  const T distance = cd <= ab ? twice : pi - twice;
+  const T snap = gimbal_snap_tolerance<T>();
   // e0, e1, e2: angles of the extrinsic sequence i, j, k (before the Tait–Bryan sign and shift).
   T e0, e1, e2;
-  bool lock = false;
-  if (cd <= lock_tolerance || ab <= lock_tolerance) {
-    lock = true;
+  const bool snapped = cd <= snap || ab <= snap;
+  if (snapped) {
     // Only e0 + e2 (middle 0) or e2 − e0 (middle π) is fixed. The caller's third angle is set to
     // 0: that is e2 for an extrinsic caller, e0 for an intrinsic one (the order is reversed).
     const bool middle_zero = cd <= ab;
@@ -246,12 +274,12 @@ EIGEN_ALWAYS_INLINE bool euler_finish(const EulerPlan& plan, const T& ab, const 
   angles[0] = wrap_pi(plan.extrinsic ? e0 : e2);
   angles[1] = e1;
   angles[2] = wrap_pi(plan.extrinsic ? e2 : e0);
-  return lock;
+  return {snapped || distance <= lock_tolerance, snapped, distance};
 }
 
-/// Both halves for one quaternion (w, x, y, z): the angles into `angles`, returns the lock flag.
+/// Both halves for one quaternion (w, x, y, z): the angles into `angles`, returns the lock report.
 template <typename T>
-EIGEN_ALWAYS_INLINE bool euler_one(const T& w, const T& x, const T& y, const T& z, const EulerPlan& plan,
+EIGEN_ALWAYS_INLINE LockReport<T> euler_one(const T& w, const T& x, const T& y, const T& z, const EulerPlan& plan,
                                    const T& lock_tolerance, T* angles) {
   T ys[3], xs[3], half[3];
   euler_half_angles(w, x, y, z, plan, ys, xs);
@@ -268,13 +296,14 @@ EIGEN_ALWAYS_INLINE bool euler_one(const T& w, const T& x, const T& y, const T& 
 /// the gimbal-lock rule: see EulerAngles. Near (not at) a lock the angles still rebuild q to
 /// within a few ε, since the half-angle terms lose only absolute, not relative, precision.
 /// Its cost is its three atan2 (libm's, here; euler_from_quaternions sends a batch's to SLEEF).
+/// `lock_tolerance` (radians) decides EulerAngles::gimbal_lock; it changes no angle.
 template <typename T>
 EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence sequence, EulerFrame frame,
                                      const T& lock_tolerance = gimbal_lock_tolerance<T>()) {
   Vector3<T> out;
-  const bool lock = detail::euler_one(q_A_B.w(), q_A_B.x(), q_A_B.y(), q_A_B.z(), detail::EulerPlan(sequence, frame),
-                                      lock_tolerance, out.data());
-  return {out, sequence, frame, lock};
+  const detail::LockReport<T> r = detail::euler_one(q_A_B.w(), q_A_B.x(), q_A_B.y(), q_A_B.z(),
+                                                    detail::EulerPlan(sequence, frame), lock_tolerance, out.data());
+  return {out, sequence, frame, r.lock, r.distance, r.snapped};
 }
 
 /// The Euler angles of ^A_B M: validates m (check_rotation_matrix, throws what it throws),

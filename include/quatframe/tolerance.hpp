@@ -17,15 +17,17 @@ T default_tolerance() {
   return T(scaled > floor ? scaled : floor);
 }
 
-/// Tolerance for calling an Euler decomposition a gimbal lock: 2·ε on the half-angle terms of
-/// Bernardes & Viollet, i.e. a middle angle within about 4ε (≈ 1e-15 rad in double) of 0, ±π/2
-/// or π — the lock itself, to rounding. Inside it the third angle is 0 and the middle angle is
-/// snapped to the singular value, which moves the rotation by at most about 4ε; outside it the
-/// general formulas rebuild the rotation to a few ε (docs/accuracy.md).
+/// Default tolerance (radians) for reporting a gimbal lock: the middle Euler angle within
+/// max(1e-7, 8ε) of its singular value (±π/2, or 0 / π). 1e-7 is the threshold at which scipy's
+/// `as_euler` warns of a lock; 8ε keeps float above its own rounding of the middle angle. Inside
+/// it the first and third angles are each determined only to about (input error) / distance;
+/// the report changes no angle (see EulerAngles).
 template <typename T>
 T gimbal_lock_tolerance() {
   using Real = typename Eigen::NumTraits<T>::Real;
-  return T(Real(2) * Eigen::NumTraits<Real>::epsilon());
+  const Real floor = static_cast<Real>(1e-7);
+  const Real scaled = Real(8) * Eigen::NumTraits<Real>::epsilon();
+  return T(scaled > floor ? scaled : floor);
 }
 
 }  // namespace quatframe

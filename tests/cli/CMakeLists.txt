@@ -41,7 +41,7 @@ cli_test(euler_to_quat_seed_no_dashes RC 0 OUT "^0.5 -0.5 -0.5 0.5\n$"
 cli_test(quat_to_euler_gimbal RC 0 OUT "^-90 90 0  # gimbal lock"
   ARGS convert --from quat --to euler --seq zyx --intrinsic --degrees -- 0.5 -0.5 -0.5 0.5)
 cli_test(quat_to_euler_gimbal_json RC 0
-  OUT "^\\{\"euler\":\\{\"angles\":\\[-90.0,90.0,0.0\\],\"gimbal_lock\":true,\"intrinsic\":true,\"seq\":\"zyx\"\\}\\}\n$"
+  OUT "^\\{\"euler\":\\{\"angles\":\\[-90.0,90.0,0.0\\],\"gimbal_lock\":true,\"intrinsic\":true,\"lock_distance\":0.0,\"seq\":\"zyx\"\\}\\}\n$"
   ARGS convert --from quat --to euler --seq zyx --intrinsic --degrees --json -- 0.5 -0.5 -0.5 0.5)
 cli_test(euler_extrinsic RC 0 OUT "^0.5 -0.5 -0.5 0.5\n$"
   ARGS convert --from euler --seq xyz --extrinsic --degrees --to quat -- 0 90 -90)
@@ -68,7 +68,8 @@ cli_test(commas RC 0 OUT "^0.5 -0.5 -0.5 0.5\n$" ARGS convert --from quat --to q
 
 # Streaming: one line out per line in; blank and comment lines pass through.
 cli_test(stream RC 0 STDIN stream_ok.txt EXACT stream_ok.out ARGS convert --from euler --seq zyx --intrinsic --degrees --to quat)
-cli_test(stream_json RC 0 STDIN stream_ok.txt OUT "^\\{\"quat\":\\[1.0,0.0,0.0,0.0\\]\\}\n# the seed's C from B\n\\{\"quat\":\\[0.5,-0.5,-0.5,0.5\\]\\}\n\n"
+# JSON Lines: comment and blank lines are dropped, so that every line parses.
+cli_test(stream_json RC 0 STDIN stream_ok.txt OUT "^\\{\"quat\":\\[1.0,0.0,0.0,0.0\\]\\}\n\\{\"quat\":\\[0.5,-0.5,-0.5,0.5\\]\\}\n\\{\"quat\":"
   ARGS convert --from euler --seq zyx --intrinsic --degrees --to quat --json)
 # A bad line: its number on stderr, every earlier result already on stdout.
 cli_test(stream_bad_line RC nonzero STDIN stream_bad.txt OUT "^1 0 0 0\n0.5 -0.5 -0.5 0.5\n$"
@@ -99,7 +100,7 @@ cli_test(bad_format RC nonzero ERR "^quatframe: unknown format 'quaternion' for 
 cli_test(bad_sequence RC nonzero ERR "^quatframe: unknown Euler sequence 'zzx'"
   ARGS convert --from quat --to euler --seq zzx --intrinsic 1 0 0 0)
 cli_test(euler_needs_seq RC nonzero ERR "^quatframe: euler needs --seq" ARGS convert --from quat --to euler --intrinsic 1 0 0 0)
-cli_test(euler_needs_frame RC nonzero ERR "^quatframe: euler needs exactly one of --intrinsic or --extrinsic"
+cli_test(euler_needs_frame RC 2 ERR "^quatframe: --seq zyx needs exactly one of --intrinsic or --extrinsic"
   ARGS convert --from quat --to euler --seq zyx 1 0 0 0)
 cli_test(euler_both_frames RC nonzero ERR "^quatframe: --intrinsic excludes --extrinsic"
   ARGS convert --from quat --to euler --seq zyx --intrinsic --extrinsic 1 0 0 0)
@@ -183,7 +184,7 @@ cli_test(keep_going RC 1 STDIN keep_going.txt
   OUT "^0 0 0\n# error: line 2: value 2 'x' is not a number\n\n# error: line 4: quaternion is zero: \\(0, 0, 0, 0\\) is no rotation\n-3.141592653589793 0 0\n$"
   ERR "quatframe: line 2: .*\nquatframe: line 4: .*\nquatframe: 2 bad lines\n$" ARGS convert --from quat --to rotvec --keep-going)
 cli_test(keep_going_json RC 1 STDIN keep_going.txt
-  OUT "^\\{\"rotvec\":.0.0,0.0,0.0.\\}\n\\{\"error\":\"line 2: value 2 'x' is not a number\"\\}\n\n\\{\"error\":\"line 4: "
+  OUT "^\\{\"rotvec\":.0.0,0.0,0.0.\\}\n\\{\"error\":\"line 2: value 2 'x' is not a number\"\\}\n\\{\"error\":\"line 4: "
   ARGS convert --from quat --to rotvec --keep-going --json)
 cli_test(fast_double RC 0 OUT "^0.5[0-9]* -0.[45][0-9]* -0.[45][0-9]* 0.[45][0-9]*\n$"
   ARGS convert --fast --from euler --seq zyx --intrinsic --degrees --to quat -- -90 90 0)
@@ -195,9 +196,9 @@ cli_test(slerp_shorter_arc RC 0 OUT "^0.9238795325112867 0 0 0.3826834323650898\
   ARGS slerp --t 0.5 -- 1 0 0 0 -0.7071067811865476 0 0 -0.7071067811865476)
 cli_test(slerp_json RC 0 OUT "^\\{\"quat\":\\[0.7071067811865476,0.0,0.0,0.7071067811865476\\],\"t\":0.5\\}\n$"
   ARGS slerp --t 0.5 --json -- 1 0 0 0 0 0 0 1)
-cli_test(slerp_count RC nonzero ERR "^quatframe: slerp takes 8 numbers \\(w1 x1 y1 z1 w2 x2 y2 z2\\), got 7\n$"
+cli_test(slerp_count RC 1 ERR "^quatframe: slerp takes two rotations, 8 numbers \\(4 each: quat \\(w x y z\\)\\), got 7\n$"
   ARGS slerp --t 0.5 -- 1 0 0 0 1 0 0)
-cli_test(slerp_not_unit RC nonzero ERR "^quatframe: second quaternion: quaternion norm is 2, not 1"
+cli_test(slerp_not_unit RC nonzero ERR "^quatframe: second rotation: quaternion norm is 2, not 1"
   ARGS slerp --t 0.5 -- 1 0 0 0 2 0 0 0)
 cli_test(slerp_needs_t RC nonzero ERR "--t is required" ARGS slerp -- 1 0 0 0 1 0 0 0)
 cli_test(mean_file RC 0 STDIN mean.txt OUT "^0.955790655322597[0-9]* 0 0 0.294047994718548[0-9]*\n$" ARGS mean)
@@ -207,7 +208,7 @@ cli_test(mean_json RC 0 STDIN mean.txt
 # The geodesic mean of the two is the weighted mean angle: 45° · 3/4 about z.
 cli_test(mean_geodesic RC 0 STDIN mean.txt OUT "^0.956940335732208[0-9]* 0 0 0.290284677254462[0-9]*\n$" ARGS mean --geodesic)
 cli_test(mean_bad_line RC nonzero STDIN mean_bad.txt OUT "^$"
-  ERR "^quatframe: line 3: expected 4 numbers \\(w x y z\\) or 5 \\(w x y z weight\\), got 3\n$" ARGS mean)
+  ERR "^quatframe: line 3: expected 4 numbers \\(quat \\(w x y z\\)\\) or 5 \\(with a weight\\), got 3\n$" ARGS mean)
 cli_test(mean_bad_weight RC nonzero STDIN mean_bad_weight.txt ERR "^quatframe: line 2: weight -2 is not a finite number" ARGS mean)
 cli_test(mean_empty RC nonzero ERR "^quatframe: no rotations to average on standard input\n$" ARGS mean)
 cli_test(align_file RC 0 STDIN align.txt OUT "^0.7071067811865476 0 0 0.7071067811865476\n# rssd ${N}\n$" ARGS align)

@@ -7,30 +7,48 @@
 #include <string>
 #include <string_view>
 
-#include "convert.hpp"
+#include "record.hpp"
+#include "rotation_io.hpp"
 #include "text.hpp"
 
 using namespace quatframe::tool;
 
 namespace {
-ConvertOptions options(Format from, Format to) {
-  ConvertOptions o;
-  o.from = from;
-  o.to = to;
-  if (from == Format::euler || to == Format::euler) {
-    o.sequence = quatframe::EulerSequence::zyx();
-    o.frame = quatframe::EulerFrame::intrinsic;
+struct Choice {
+  Side from, to;
+};
+Side side(Format f, const char* convention = "frame") {
+  Side s;
+  s.format = f;
+  s.convention = parse_convention(convention, "--convention");
+  if (f == Format::euler) {
+    s.sequence = quatframe::EulerSequence::zyx();
+    s.frame = quatframe::EulerFrame::intrinsic;
   }
-  return o;
+  return s;
+}
+Choice options(Format from, Format to, const char* convention = "frame") {
+  return {side(from, convention), side(to, convention)};
+}
+/// One conversion, written as text and as JSON.
+std::string convert_one(const Choice& c, const std::vector<long double>& values) {
+  const Numeric n;
+  Record r;
+  write_pose(c.to, n, read_pose<long double>(c.from, n, values.data(), values.size()), true, r);
+  std::string out;
+  append_record(out, r, Mode::text, ' ');
+  return out + r.json.dump();
 }
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const ConvertOptions choices[] = {
-      options(Format::quat, Format::euler),        options(Format::matrix, Format::quat),
-      options(Format::axis_angle, Format::matrix), options(Format::rotvec, Format::mrp),
-      options(Format::euler, Format::axis_angle),  options(Format::gibbs, Format::rotvec),
-      options(Format::mrp, Format::gibbs)};
+  static const Choice choices[] = {
+      options(Format::quat, Format::euler),           options(Format::matrix, Format::quat),
+      options(Format::axis_angle, Format::matrix),    options(Format::rotvec, Format::mrp),
+      options(Format::euler, Format::axis_angle),     options(Format::gibbs, Format::rotvec),
+      options(Format::mrp, Format::gibbs),            options(Format::matrix4, Format::xyz_ypr, "ros"),
+      options(Format::xyz_quat, Format::matrix4, "ros"), options(Format::xyz_ypr, Format::xyz_quat),
+      options(Format::matrix4, Format::matrix4)};
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   std::size_t start = 0;
   while (start <= text.size()) {
@@ -41,7 +59,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (long double v : values) {
         if (!std::isfinite(v)) std::abort();
       }
-      for (const ConvertOptions& o : choices) {
+      for (const Choice& o : choices) {
         try {
           const std::string out = convert_one(o, values);
           if (out.find("nan") != std::string::npos || out.find("inf") != std::string::npos) std::abort();

@@ -159,7 +159,7 @@ std::vector<Case> cases() {
                      const Qd q = random_unit();
                      const auto e = euler_from_quaternion(q, seq, f);
                      const auto r = euler_from_quaternion(wide(q), seq, f);
-                     if (e.gimbal_lock != r.gimbal_lock) return 1e9;
+                     if (e.third_zeroed != r.third_zeroed) return 1e9;
                      double worst = 0;
                      for (int i = 0; i < 3; ++i) worst = std::max(worst, angle_error(e.angles(i), r.angles(i)));
                      return worst;

@@ -1,4 +1,5 @@
-#include "example.hpp"
+// quatframe example: the seed's worked example, ① to ⑥, step by step.
+#include "command.hpp"
 
 #include <cmath>
 
@@ -64,8 +65,7 @@ nlohmann::json j(const M& m) {
   return {j(V(m.row(0).transpose())), j(V(m.row(1).transpose())), j(V(m.row(2).transpose()))};
 }
 
-}  // namespace
-
+/// The walk through the seed's ① to ⑥, as text (exact forms such as √2/2) or as one JSON object.
 std::string run_example(bool json) {
   const V x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
   // ① B = A turned +90° about A's z, C = A turned +90° about A's y.
@@ -180,6 +180,15 @@ std::string run_example(bool json) {
                    axis_name(rel.axis_in_global, "C"), v_text(rel.axis_in_first), axis_name(rel.axis_in_first, "A"),
                    exact_form(std::sin(rel.angle / 2)), degrees(rel.angle)));
   return s;
+}
+
+}  // namespace
+
+void register_example(CLI::App& app) {
+  auto json = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand("example", "Walk through the seed's worked example, ① to ⑥");
+  cmd->add_flag("--json", *json, "Print the values as one JSON object");
+  cmd->callback([json] { standard_output().write(run_example(*json)); });
 }
 
 }  // namespace quatframe::tool

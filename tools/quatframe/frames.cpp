@@ -1,16 +1,33 @@
-#include "frames.hpp"
-
+// quatframe frames FILE: questions about the frames declared in a frames file.
 #include <cmath>
+#include <iostream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <quatframe/frames_file.hpp>
 #include <quatframe/quatframe.hpp>
 
-#include "text.hpp"
+#include "command.hpp"
 
 namespace quatframe::tool {
 namespace {
+
+struct FramesOptions {
+  std::string file;
+  std::string from, to;                // --from / --to: the transform to <- from
+  bool vector = false, point = false;  // --vector / --point given
+  std::vector<std::string> numbers;    // their 3 numbers; none: one triple per stdin line
+  std::vector<std::string> relative;   // --relative A B
+  std::string global;                  // --global G
+  std::optional<double> time;          // --time T, for moving frames
+  bool extrapolate = false;            // --extrapolate
+  EulerSequence sequence = EulerSequence::zyx();
+  EulerFrame frame = EulerFrame::intrinsic;  // for printing Euler angles
+  bool degrees = false;
+  bool json = false;
+  Convention convention;               // how the transform is printed
+  Real gimbal_tolerance = gimbal_lock_tolerance<Real>();
+};
 
 // Computed in long double, as convert is, and rounded to double when printed.
 using V = Vector3<Real>;
@@ -41,7 +58,7 @@ Pose lookup(const Graph& g, const FramesOptions& o, const std::string& to, const
   return g.lookup(to, from);
 }
 
-void print_tree(const Graph& g, const FramesOptions& o, std::FILE* out) {
+void print_tree(const Graph& g, const FramesOptions& o, Output& out) {
   const std::vector<FrameInfo> frames = g.frames();
   if (o.json) {
     nlohmann::json list = nlohmann::json::array();
@@ -55,7 +72,7 @@ void print_tree(const Graph& g, const FramesOptions& o, std::FILE* out) {
       }
       list.push_back(j);
     }
-    write_all(out, nlohmann::json{{"frames", list}}.dump() + "\n");
+    out.write(nlohmann::json{{"frames", list}}.dump() + "\n");
     return;
   }
   std::string s;
@@ -68,13 +85,71 @@ void print_tree(const Graph& g, const FramesOptions& o, std::FILE* out) {
     }
     s += "\n";
   }
-  write_all(out, s);
+  out.write(s);
 }
 
-void print_transform(const Pose& t, const FramesOptions& o, std::FILE* out) {
+std::string bracketed(std::initializer_list<Real> values) {
+  std::string s = "[";
+  for (Real v : values) {
+    if (s.size() > 1) s += ", ";
+    s += number(std::abs(v) <= Real(1e-15) ? Real(0) : v);
+  }
+  return s + "]";
+}
+
+/// The transform as tf2_echo prints it: `to` relative to `from` (tf2_echo FROM TO), active,
+/// translation = origin of `to` in `from`; the quaternion in the convention's order.
+void print_active(const Pose& t, const FramesOptions& o, Output& out) {
+  const Quaternion<Real> q = canonical(t.rotation);  // ^from_to q
+  const Matrix3<Real> m = matrix_from_quaternion(q);
+  const V origin = -(m.transpose() * t.translation);  // to's origin in from
+  const Quaternion<Real> a = canonical(active_from_frame(q));
+  const bool last = o.convention.scalar_last || o.convention.jpl;
+  const EulerAngles<Real> rpy =
+      euler_from_quaternion(q, EulerSequence::parse("xyz"), EulerFrame::extrinsic, o.gimbal_tolerance);
+  const Matrix3<Real> r = m.transpose();  // carries `to` coordinates into `from`
+  if (o.json) {
+    nlohmann::json j{{"from", o.from},
+                     {"to", o.to},
+                     {"convention", o.convention.name},
+                     {"translation", clean(origin)},
+                     {"quat", last ? nlohmann::json{json_number(a.x()), json_number(a.y()), json_number(a.z()),
+                                                    json_number(a.w())}
+                                   : nlohmann::json{json_number(a.w()), json_number(a.x()), json_number(a.y()),
+                                                    json_number(a.z())}},
+                     {"order", last ? "xyzw" : "wxyz"},
+                     {"rpy", clean(rpy.angles)},
+                     {"gimbal_lock", rpy.gimbal_lock},
+                     {"matrix4", {{json_number(r(0, 0)), json_number(r(0, 1)), json_number(r(0, 2)), json_number(origin(0))},
+                                  {json_number(r(1, 0)), json_number(r(1, 1)), json_number(r(1, 2)), json_number(origin(1))},
+                                  {json_number(r(2, 0)), json_number(r(2, 1)), json_number(r(2, 2)), json_number(origin(2))},
+                                  {0.0, 0.0, 0.0, 1.0}}}};
+    if (o.time) j["time"] = *o.time;
+    out.write(j.dump() + "\n");
+    return;
+  }
+  std::string s = fmt::format("{} relative to {} ({} convention, as tf2_echo {} {} prints it): carries {} "
+                              "coordinates into {}\n",
+                              o.to, o.from, o.convention.name, o.from, o.to, o.to, o.from);
+  if (o.time) s += fmt::format("At time {}\n", number(*o.time));
+  s += "- Translation: " + bracketed({origin(0), origin(1), origin(2)}) + "\n";
+  s += fmt::format("- Rotation: in Quaternion ({}) {}\n", last ? "xyzw" : "wxyz",
+                   last ? bracketed({a.x(), a.y(), a.z(), a.w()}) : bracketed({a.w(), a.x(), a.y(), a.z()}));
+  s += "- Rotation: in RPY (radian) " + bracketed({rpy.angles(0), rpy.angles(1), rpy.angles(2)}) + "\n";
+  s += "- Rotation: in RPY (degree) " +
+       bracketed({rpy.angles(0) * 180 / kPi, rpy.angles(1) * 180 / kPi, rpy.angles(2) * 180 / kPi}) +
+       (rpy.gimbal_lock ? "  # gimbal lock: roll and yaw are determined only together" : "") + "\n";
+  s += "- Matrix:\n";
+  for (int row = 0; row < 3; ++row) s += "  " + text(V(r(row, 0), r(row, 1), r(row, 2))) + " " + number(std::abs(origin(row)) <= Real(1e-15) ? Real(0) : origin(row)) + "\n";
+  s += "  0 0 0 1\n";
+  out.write(s);
+}
+
+void print_transform(const Pose& t, const FramesOptions& o, Output& out) {
+  if (o.convention.name != "frame") return print_active(t, o, out);
   const Quaternion<Real> q = canonical(t.rotation);
   const Matrix3<Real> m = matrix_from_quaternion(q);
-  const EulerAngles<Real> e = euler_from_quaternion(q, o.sequence, o.frame);
+  const EulerAngles<Real> e = euler_from_quaternion(q, o.sequence, o.frame, o.gimbal_tolerance);
   const V angles(angle_out(o, e.angles(0)), angle_out(o, e.angles(1)), angle_out(o, e.angles(2)));
   const char* kind = o.frame == EulerFrame::intrinsic ? "intrinsic" : "extrinsic";
   if (o.json) {
@@ -87,10 +162,11 @@ void print_transform(const Pose& t, const FramesOptions& o, std::FILE* out) {
          {{"seq", o.sequence.name()},
           {"intrinsic", o.frame == EulerFrame::intrinsic},
           {"angles", clean(angles)},
-          {"gimbal_lock", e.gimbal_lock}}},
+          {"gimbal_lock", e.gimbal_lock},
+          {"lock_distance", json_number(angle_out(o, e.lock_distance))}}},
         {"origin", clean(t.translation)}};
     if (o.time) j["time"] = *o.time;
-    write_all(out, j.dump() + "\n");
+    out.write(j.dump() + "\n");
     return;
   }
   std::string s = fmt::format("{} from {}: carries {} coordinates to {} (the seed's ^{}_{} q)\n", o.to, o.from, o.from,
@@ -100,9 +176,11 @@ void print_transform(const Pose& t, const FramesOptions& o, std::FILE* out) {
   for (int r = 0; r < 3; ++r) s += "  " + text(m.row(r).transpose()) + "\n";
   s += fmt::format("euler {} {}{}: {}{}\n", o.sequence.name(), kind, o.degrees ? " (degrees)" : " (radians)",
                    text(angles),
-                   e.gimbal_lock ? "  # gimbal lock: first and third axes coincide, third angle set to 0" : "");
+                   e.third_zeroed  ? "  # gimbal lock: first and third axes coincide, third angle set to 0"
+                   : e.gimbal_lock ? "  # gimbal lock: first and third angles are determined only together"
+                                   : "");
   s += fmt::format("origin of {} in {}: {}\n", o.from, o.to, text(t.translation));
-  write_all(out, s);
+  out.write(s);
 }
 
 std::string map_one(const Pose& t, const FramesOptions& o, const std::vector<Real>& v) {
@@ -113,7 +191,7 @@ std::string map_one(const Pose& t, const FramesOptions& o, const std::vector<Rea
   return text(result);
 }
 
-void print_relative(const Graph& g, const FramesOptions& o, std::FILE* out) {
+void print_relative(const Graph& g, const FramesOptions& o, Output& out) {
   const std::string& a = o.relative[0];
   const std::string& b = o.relative[1];
   // Attitudes in the global frame: ^A_G q carries A coordinates into G.
@@ -121,7 +199,7 @@ void print_relative(const Graph& g, const FramesOptions& o, std::FILE* out) {
       relative_rotation(lookup(g, o, o.global, a).rotation, lookup(g, o, o.global, b).rotation);
   const double angle = static_cast<double>(angle_out(o, rel.angle));
   if (o.json) {
-    write_all(out, nlohmann::json{{"from", a},
+    out.write(nlohmann::json{{"from", a},
                                   {"to", b},
                                   {"global", o.global},
                                   {"angle", angle},
@@ -132,21 +210,20 @@ void print_relative(const Graph& g, const FramesOptions& o, std::FILE* out) {
                        "\n");
     return;
   }
-  write_all(out, fmt::format("{} is {} turned by {}{} about\n  {} in {}\n  {} in {}\n", b, a, number(angle),
+  out.write(fmt::format("{} is {} turned by {}{} about\n  {} in {}\n  {} in {}\n", b, a, number(angle),
                              o.degrees ? "°" : " rad", text(rel.axis_in_global), o.global, text(rel.axis_in_first), a));
 }
 
-}  // namespace
-
-void run_frames(const FramesOptions& o, std::istream& in, std::FILE* out) {
-  const Graph g = load_frames_file<Real>(o.file);
+void run_frames(const FramesOptions& o, std::istream& in, Output& out) {
+  if (o.convention.jpl) throw UsageError("frames prints the frame or an active (ros, scipy, eigen) convention, not jpl");
   const bool transform = !o.from.empty() || !o.to.empty();
-  if (transform && (o.from.empty() || o.to.empty())) throw InputError("--from and --to go together");
-  if (!o.relative.empty() && o.global.empty()) throw InputError("--relative A B needs --global G");
-  if (o.relative.empty() && !o.global.empty()) throw InputError("--global goes with --relative A B");
-  if (transform && !o.relative.empty()) throw InputError("--relative does not go with --from/--to");
-  if ((o.vector || o.point) && !transform) throw InputError("--vector and --point need --from and --to");
-  if (o.vector && o.point) throw InputError("give --vector or --point, not both");
+  if (transform && (o.from.empty() || o.to.empty())) throw UsageError("--from and --to go together");
+  if (!o.relative.empty() && o.global.empty()) throw UsageError("--relative A B needs --global G");
+  if (o.relative.empty() && !o.global.empty()) throw UsageError("--global goes with --relative A B");
+  if (transform && !o.relative.empty()) throw UsageError("--relative does not go with --from/--to");
+  if ((o.vector || o.point) && !transform) throw UsageError("--vector and --point need --from and --to");
+  if (o.vector && o.point) throw UsageError("give --vector or --point, not both");
+  const Graph g = load_frames_file<Real>(o.file);
 
   if (!o.relative.empty()) {
     print_relative(g, o, out);
@@ -157,13 +234,105 @@ void run_frames(const FramesOptions& o, std::istream& in, std::FILE* out) {
     if (!o.vector && !o.point) {
       print_transform(t, o, out);
     } else if (!o.numbers.empty()) {
-      write_all(out, map_one(t, o, parse_numbers(o.numbers)) + "\n");
+      out.write(map_one(t, o, parse_numbers(o.numbers)) + "\n");
     } else {
-      stream_lines(in, out,
-                   [&](std::string_view line, std::string& text) { text += map_one(t, o, parse_numbers(line)); });
+      StreamOptions so;
+      so.mode = o.json ? Mode::json : Mode::text;
+      stream_records(in, out, so, {"x", "y", "z"}, [&](const std::vector<Real>& v, Record& r) {
+        if (v.size() != 3) throw InputError(fmt::format("expected 3 numbers (x y z), got {}", v.size()));
+        const V p(v[0], v[1], v[2]);
+        const V result = o.point ? t.apply_to_point(p) : t.apply_to_direction(p);
+        const Real largest = result.cwiseAbs().maxCoeff();
+        for (int i = 0; i < 3; ++i) r.push(std::abs(result(i)) <= Real(1e-15) * largest ? Real(0) : result(i));
+        if (o.json) r.json = {{o.point ? "point" : "vector", clean(result)}};
+      });
     }
   }
-  std::fflush(out);
+}
+
+struct FramesArgs {
+  FramesOptions fo;
+  std::string seq = "zyx";
+  bool intrinsic = false, extrinsic = false;
+  std::vector<std::string> vector_numbers, point_numbers, values;
+  double time = 0;
+  std::string convention = "frame";
+  CLI::Option* vector_opt = nullptr;
+  CLI::Option* point_opt = nullptr;
+  CLI::Option* time_opt = nullptr;
+};
+
+}  // namespace
+
+void register_frames(CLI::App& app) {
+  auto a = std::make_shared<FramesArgs>();
+  FramesOptions& fo = a->fo;
+  CLI::App* frames = app.add_subcommand(
+      "frames",
+      "Frames declared in a TOML file (see examples/frames/seed.toml): print the tree; with --from/--to the\n"
+      "transform to <- from (quaternion, matrix, Euler angles, origin; --convention ros prints what tf2_echo FROM TO\n"
+      "prints); with --vector or --point, carry one (or, given no numbers, one per line of standard input) from\n"
+      "--from coordinates to --to coordinates; with --relative A B --global G, the seed's ⑥: the turn from A to B,\n"
+      "its axis in G and in A.");
+  frames->add_option("file", fo.file, "The frames file (TOML)")->required();
+  frames->add_option("--from", fo.from, "Source frame: values are given in its coordinates");
+  frames->add_option("--to", fo.to, "Target frame: results are in its coordinates");
+  a->vector_opt = frames->add_option("--vector", a->vector_numbers, "A direction X Y Z (rotated, not translated)")
+                      ->expected(0, 3)
+                      ->allow_extra_args(false);
+  a->point_opt = frames->add_option("--point", a->point_numbers, "A point X Y Z (rotated and translated)")
+                     ->expected(0, 3)
+                     ->allow_extra_args(false);
+  a->vector_opt->excludes(a->point_opt);
+  frames->add_option("--relative", fo.relative, "Two frames A B: how B is turned from A")->expected(2);
+  frames->add_option("--global", fo.global, "The global frame for --relative");
+  a->time_opt = frames->add_option("--time", a->time, "Time (seconds) for moving frames");
+  frames->add_flag("--extrapolate", fo.extrapolate, "Allow times outside a moving frame's data");
+  frames->add_option("--seq", a->seq, "Euler sequence for printing (default zyx)");
+  auto* fi = frames->add_flag("--intrinsic", a->intrinsic, "Euler turns about the moving axes (default)");
+  auto* fe = frames->add_flag("--extrinsic", a->extrinsic, "Euler turns about the fixed axes");
+  fi->excludes(fe);
+  frames->add_flag("--degrees", fo.degrees, "Angles in degrees");
+  frames->add_flag("--json", fo.json, "JSON output");
+  frames->add_option("--convention", a->convention,
+                     "How the transform is printed: frame (default, the seed's ^from_to q) or ros, scipy, eigen "
+                     "(active: translation, quaternion, rpy and 4x4 matrix as tf2_echo FROM TO prints them)");
+  frames->add_option("--gimbal-tolerance", fo.gimbal_tolerance, "Report a gimbal lock this close (radians) to it")
+      ->check(CLI::NonNegativeNumber);
+  frames->add_option("values", a->values, "The numbers of --vector or --point, after --");
+  frames->callback([a] {
+    FramesOptions o = a->fo;
+    o.convention = parse_convention(a->convention, "--convention");
+    o.vector = a->vector_opt->count() > 0;
+    o.point = a->point_opt->count() > 0;
+    o.numbers = o.vector ? a->vector_numbers : a->point_numbers;
+    // CLI11 records a flag-like use of an option that takes 0..3 values as one empty value.
+    o.numbers.erase(std::remove(o.numbers.begin(), o.numbers.end(), std::string()), o.numbers.end());
+    if (!a->values.empty()) {
+      if (!o.vector && !o.point) throw UsageError("numbers after -- need --vector or --point");
+      if (!o.numbers.empty()) throw UsageError("give the numbers after --vector/--point or after --, not both");
+      o.numbers = a->values;
+    }
+    if ((o.vector || o.point) && !o.numbers.empty() && o.numbers.size() != 3) {
+      throw UsageError(fmt::format("{} takes 3 numbers (or none, to read standard input), got {}",
+                                   o.vector ? "--vector" : "--point", o.numbers.size()));
+    }
+    if (a->time_opt->count() > 0) o.time = a->time;
+    std::optional<EulerFrame> frame;
+    if (a->intrinsic) frame = EulerFrame::intrinsic;
+    if (a->extrinsic) frame = EulerFrame::extrinsic;
+    Side side;
+    side.format = Format::euler;
+    if (a->seq == "rpy" || std::isupper(static_cast<unsigned char>(a->seq[0]))) {
+      resolve_sequence(side, a->seq, frame, "--seq");
+    } else {
+      resolve_sequence(side, a->seq, frame ? frame : EulerFrame::intrinsic, "--seq");
+    }
+    o.sequence = *side.sequence;
+    o.frame = *side.frame;
+    std::ios::sync_with_stdio(false);
+    run_frames(o, std::cin, standard_output());
+  });
 }
 
 }  // namespace quatframe::tool

@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <istream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -10,23 +9,42 @@
 namespace quatframe::tool {
 namespace {
 
-bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r' || c == '\n'; }
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+bool is_separator(char c) { return is_space(c) || c == ','; }
 
 [[noreturn]] void bad_value(std::string_view word, std::size_t position, const char* what) {
-  throw InputError("value " + std::to_string(position) + " '" + std::string(word) + "' " + what);
+  throw InputError("value " + std::to_string(position) + " " + quote_word(word) + " " + what);
 }
 
-/// Appends the numbers of `line` (up to a '#') to `out`. Each word is read by one from_chars call
-/// straight from the line, as the nearest double (libstdc++ 12's from_chars for long double goes
-/// through strtold and reads past a buffer that is not NUL-terminated: found by
+/// Appends the numbers of `line` (up to a '#') to `out`. Numbers are separated by white space
+/// or by one comma (with white space around it or not); two commas with nothing between them,
+/// or a comma at the start or the end, is an empty value and an error. Each word is read by one
+/// from_chars call straight from the line, as the nearest double (libstdc++ 12's from_chars for
+/// long double goes through strtold and reads past a buffer that is not NUL-terminated: found by
 /// tests/fuzz/fuzz_numbers); a word is good when from_chars ends exactly at a separator, '#' or
 /// the end of the line. The word is delimited only when it has to be quoted in an error.
 void append_numbers(std::string_view line, std::vector<Real>& out) {
   const char* p = line.data();
   const char* const end = p + line.size();
+  bool open_comma = true;  // no value since the start or the last comma
+  bool any_comma = false;
   for (;;) {
-    while (p != end && is_separator(*p)) ++p;
-    if (p == end || *p == '#') return;
+    while (p != end && is_space(*p)) ++p;
+    if (p == end || *p == '#') {
+      if (any_comma && open_comma) {
+        throw InputError("value " + std::to_string(out.size() + 1) + " is empty (a comma with no number after it)");
+      }
+      return;
+    }
+    if (*p == ',') {
+      if (open_comma) {
+        throw InputError("value " + std::to_string(out.size() + 1) + " is empty (a comma with no number before it)");
+      }
+      open_comma = true;
+      any_comma = true;
+      ++p;
+      continue;
+    }
     const char* const word = p;
     const std::size_t position = out.size() + 1;
     auto word_text = [&] {
@@ -46,6 +64,7 @@ void append_numbers(std::string_view line, std::vector<Real>& out) {
     if (ec != std::errc() || !at_boundary) bad_value(word_text(), position, "is not a number");
     if (!std::isfinite(v)) bad_value(word_text(), position, "is not finite");
     out.push_back(Real(v));
+    open_comma = false;
     p = stop;
   }
 }
@@ -67,7 +86,7 @@ std::vector<Real> parse_numbers(const std::vector<std::string>& words) {
   std::vector<Real> out;
   out.reserve(words.size());
   for (const std::string& w : words) {
-    if (w.find('#') != std::string::npos) throw InputError("value '" + w + "' contains '#'");
+    if (w.find('#') != std::string::npos) throw InputError("value " + quote_word(w) + " contains '#'");
     // A word may itself hold several numbers ("1,0,0"); each counts on its own.
     append_numbers(w, out);
   }
@@ -77,55 +96,9 @@ std::vector<Real> parse_numbers(const std::vector<std::string>& words) {
 bool is_blank_or_comment(std::string_view line) {
   for (char c : line) {
     if (c == '#') return true;
-    if (!is_separator(c)) return false;
+    if (!is_space(c)) return false;
   }
   return true;
-}
-
-void write_all(std::FILE* out, const std::string& s) {
-  if (!s.empty() && std::fwrite(s.data(), 1, s.size(), out) != s.size()) {
-    throw InputError("cannot write the output");
-  }
-}
-
-std::size_t stream_lines(std::istream& in, std::FILE* out,
-                         const LineConverter& convert_line, StreamErrors errors) {
-  std::size_t bad_lines = 0;
-  std::string line;
-  std::string buffer;
-  constexpr std::size_t flush_at = std::size_t(1) << 16;
-  buffer.reserve(flush_at + 1024);
-  std::size_t line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const std::size_t line_start = buffer.size();
-    try {
-      if (is_blank_or_comment(line)) {
-        buffer += line;
-      } else {
-        convert_line(line, buffer);
-      }
-    } catch (const std::exception& e) {
-      buffer.resize(line_start);  // drop whatever the bad line had begun to write
-      const std::string message = "line " + std::to_string(line_number) + ": " + e.what();
-      if (!errors.keep_going) {
-        write_all(out, buffer);
-        std::fflush(out);
-        throw InputError(message);
-      }
-      ++bad_lines;
-      buffer += errors.json ? nlohmann::json{{"error", message}}.dump() : "# error: " + message;
-      std::fprintf(stderr, "quatframe: %s\n", message.c_str());
-    }
-    buffer += '\n';
-    if (buffer.size() >= flush_at) {
-      write_all(out, buffer);
-      buffer.clear();
-    }
-  }
-  write_all(out, buffer);
-  std::fflush(out);
-  return bad_lines;
 }
 
 void append_number(std::string& out, Real v) {
@@ -134,6 +107,15 @@ void append_number(std::string& out, Real v) {
   char buf[32];
   const auto result = std::to_chars(buf, buf + sizeof buf, d);
   out.append(buf, result.ptr);
+}
+
+std::string quote_word(std::string_view word) {
+  constexpr std::size_t shown = 40;
+  if (word.size() <= shown) return "'" + std::string(word) + "'";
+  // Cut at a UTF-8 character boundary.
+  std::size_t cut = shown;
+  while (cut > 0 && (static_cast<unsigned char>(word[cut]) & 0xC0) == 0x80) --cut;
+  return "'" + std::string(word.substr(0, cut)) + "…' (" + std::to_string(word.size()) + " bytes)";
 }
 
 std::string number(Real v) {

@@ -1,0 +1,66 @@
+// quatframe tool: reading lines of numbers (or of columns) and writing one result line for each.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "output.hpp"
+#include "record.hpp"
+
+namespace quatframe::tool {
+
+/// Reads standard input line by line: a UTF-8 byte-order mark at the very start is dropped, and
+/// so is the '\r' of a CRLF line end. Counts lines from 1.
+class LineReader {
+ public:
+  explicit LineReader(std::istream& in) : in_(in) {}
+  bool next(std::string& line);
+  std::size_t line_number() const { return number_; }
+
+ private:
+  std::istream& in_;
+  std::size_t number_ = 0;
+};
+
+/// How a stream of lines is read and written.
+struct StreamOptions {
+  Mode mode = Mode::text;
+  /// Output delimiter in delimited mode; 0: the input's (',' or tab, else a space).
+  char delimiter = 0;
+  /// 1-based fields that hold the input numbers (as `cut -f`); empty: the whole line is numbers.
+  std::vector<std::size_t> columns;
+  /// The first line is a header: it is read (not converted) and a header naming the result
+  /// columns is written in its place (not in JSON mode).
+  bool header = false;
+  /// A bad line gets a marker line in its place and the stream goes on (exit 1 at the end).
+  bool keep_going = false;
+};
+
+/// Computes the record of one line from its numbers; throws InputError / quatframe::Error.
+using RecordFn = std::function<void(const std::vector<Real>& numbers, Record& record)>;
+
+/// Streams `in` to `out`: one output line per input line, in constant memory. Blank and comment
+/// lines pass through unchanged, except in JSON mode, where they are dropped so that every
+/// output line is a JSON object. `names` name the result columns (for the header and for
+/// --columns). A bad line without keep_going: everything before it is written, then InputError
+/// "line N: …" is thrown; with keep_going, "# error: line N: …" (JSON: {"error": …}) is written
+/// in its place, the message also goes to standard error, and the stream goes on. Returns the
+/// number of bad lines.
+std::size_t stream_records(std::istream& in, Output& out, const StreamOptions& options,
+                           const std::vector<std::string>& names, const RecordFn& record_of);
+
+/// Writes one record computed from command-line values as one line.
+void write_record_line(Output& out, const StreamOptions& options, const Record& record);
+
+/// Parses a --columns list: "2,3,4,5", "2-5", "5,2-4" (1-based, each at most once); throws
+/// InputError naming what is wrong.
+std::vector<std::size_t> parse_columns(const std::string& list);
+
+/// Parses a --delimiter: ',' or 'comma', 'tab' or '\t', ' ' or 'space', ';', '|'.
+char parse_delimiter(const std::string& name);
+
+}  // namespace quatframe::tool
