@@ -161,14 +161,21 @@ TEST(Euler, NearGimbalLockStillRebuildsToFullPrecision) {
 TEST(Euler, GimbalLockOfAQuaternionComputedElsewhere) {
   // scipy 1.10: Rotation.from_euler('ZYX', [0.3, pi/2, 0.7]).as_quat() = (x, y, z, w)
   // (0.14048043101898117, 0.6930117232058352, -0.1404804310189811, 0.6930117232058353); the
-  // frame rotation is its conjugate, scalar first. Its middle angle is 1.5e-8 from the lock in
-  // double arithmetic, outside the 2ε band where the third angle is zeroed.
+  // frame rotation is its conjugate, scalar first. In double it is at the lock to rounding (the
+  // third angle is zeroed); in long double, as the tool computes, 1.8e-16 rad from it, which the
+  // old 2ε band (on the half-angle terms, in long double's ε) did not report.
   const Q q(0.6930117232058353, -0.14048043101898117, -0.6930117232058352, 0.1404804310189811);
   const auto e = quatframe::euler_from_quaternion(q, EulerSequence::zyx(), EulerFrame::intrinsic);
   EXPECT_TRUE(e.gimbal_lock);
-  EXPECT_FALSE(e.third_zeroed);
-  EXPECT_GT(e.lock_distance, 1e-9);
-  EXPECT_LT(e.lock_distance, 1e-7);
+  EXPECT_LT(e.lock_distance, 1e-15);
+  using LQ = quatframe::Quaternion<long double>;
+  const LQ lq(0.6930117232058353L, -0.14048043101898117L, -0.6930117232058352L, 0.1404804310189811L);
+  const auto le = quatframe::euler_from_quaternion(lq, EulerSequence::zyx(), EulerFrame::intrinsic);
+  EXPECT_TRUE(le.gimbal_lock);
+  EXPECT_FALSE(le.third_zeroed);
+  EXPECT_GT(le.lock_distance, 1e-17L);
+  EXPECT_LT(le.lock_distance, 1e-15L);
+  EXPECT_NEAR(static_cast<double>(le.angles(0) - le.angles(2)), 0.3 - 0.7, 1e-8);
   // Only the difference of first and third is determined at pitch +90°: 0.3 − 0.7.
   EXPECT_NEAR(e.angles(0) - e.angles(2), 0.3 - 0.7, 1e-8);
   EXPECT_TRUE(qf_test::same_rotation(

@@ -148,7 +148,14 @@ TEST(Scipy, FromEulerAllSequences) {
       EXPECT_TRUE(e.gimbal_lock) << c["seq"] << " " << angles.transpose();
       EXPECT_EQ(e.angles(2), 0.0);
     } else {
-      EXPECT_FALSE(e.gimbal_lock) << c["kind"] << " " << c["seq"] << " " << angles.transpose();
+      // Reported within 1e-7 rad of the lock (scipy's threshold); the angles are kept all the same.
+      const double lock_value =
+          seq.is_proper() ? (angles(1) > 1 ? pi : 0.0) : (angles(1) > 0 ? pi / 2 : -pi / 2);
+      const double delta = std::abs(angles(1) - lock_value);
+      if (delta < 0.5e-7 || delta > 2e-7) {
+        EXPECT_EQ(e.gimbal_lock, delta <= 1e-7) << c["kind"] << " " << c["seq"] << " " << angles.transpose();
+      }
+      EXPECT_FALSE(e.third_zeroed) << c["kind"] << " " << c["seq"] << " " << angles.transpose();
       EXPECT_NEAR(e.angles(1), angles(1), 1e-12);
       if (c["kind"] == "random") {
         EXPECT_TRUE(wrap_equal(e.angles(0), angles(0), 1e-12));

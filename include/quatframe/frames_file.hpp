@@ -14,6 +14,12 @@
 // "intrinsic" | "extrinsic", angles_deg | angles_rad = [a1, a2, a3] }`. A moving frame has
 // `window` (seconds kept) and `[[frames.X.samples]]`, each with `time` and the same keys.
 // Unknown keys are errors, so a misspelt key is never silently ignored.
+//
+// A top-level `convention = "frame" | "ros" | "scipy" | "eigen" | "jpl"` says how `quat` and
+// `matrix` are written in the whole file: "frame" (the default) as above; "ros" and "scipy"
+// `quat = [x, y, z, w]`, active (what tf2_echo and scipy's as_quat print for the frame relative
+// to its parent), and `matrix` the active one, (^parent_frame M)ᵀ; "eigen" active `[w, x, y, z]`
+// and the active matrix; "jpl" JPL `[x, y, z, w]` of ^parent_frame and the matrix ^parent_frame M.
 #pragma once
 
 #include <algorithm>
@@ -67,8 +73,18 @@ class FramesFileReader {
       throw FrameFileError(ErrorCode::bad_file, file_, e.source().begin.line, "", std::string(e.description()));
     }
     for (const auto& [key, node] : root) {
+      if (key.str() == "convention") {
+        const std::optional<std::string> c = node.template value<std::string>();
+        if (!c || (*c != "frame" && *c != "ros" && *c != "scipy" && *c != "eigen" && *c != "jpl")) {
+          fail(node, "convention", "must be one of \"frame\", \"ros\", \"scipy\", \"eigen\", \"jpl\"");
+        }
+        scalar_last_ = *c == "ros" || *c == "scipy" || *c == "jpl";
+        active_quat_ = *c != "frame";  // JPL's x y z w are the active quaternion's numbers
+        active_matrix_ = *c == "ros" || *c == "scipy" || *c == "eigen";
+        continue;
+      }
       if (key.str() != "frames")
-        fail(node, std::string(key.str()), "unknown key (the file holds [frames.NAME] tables)");
+        fail(node, std::string(key.str()), "unknown key (the file holds [frames.NAME] tables and a convention)");
     }
     const toml::table* frames = root["frames"].as_table();
     if (frames == nullptr) {
@@ -91,6 +107,8 @@ class FramesFileReader {
   }
 
  private:
+  bool scalar_last_ = false, active_quat_ = false, active_matrix_ = false;  // the file's convention
+
   [[noreturn]] void fail(const toml::node& node, const std::string& key, const std::string& problem,
                          ErrorCode code = ErrorCode::bad_file) const {
     throw FrameFileError(code, file_, node.source().begin.line, key, problem);
@@ -223,9 +241,9 @@ class FramesFileReader {
         where = quat;
         what = key + ".quat";
         const std::vector<T> c = numbers(*quat, what, 4);
-        const Quaternion<T> q(c[0], c[1], c[2], c[3]);
+        const Quaternion<T> q = scalar_last_ ? Quaternion<T>(c[3], c[0], c[1], c[2]) : Quaternion<T>(c[0], c[1], c[2], c[3]);
         check_unit_quaternion(q);
-        q_parent_frame = q.normalized();
+        q_parent_frame = active_quat_ ? q.normalized().conjugate() : q.normalized();
       }
       if (const toml::node* matrix = t.get("matrix")) {
         ++forms;
@@ -238,7 +256,7 @@ class FramesFileReader {
           const std::vector<T> row = numbers((*rows)[r], what + "[" + std::to_string(r) + "]", 3);
           for (std::size_t c = 0; c < 3; ++c) m(static_cast<int>(r), static_cast<int>(c)) = row[c];
         }
-        q_parent_frame = quaternion_from_matrix(m);
+        q_parent_frame = quaternion_from_matrix(active_matrix_ ? Matrix3<T>(m.transpose()) : m);
       }
       if (const toml::node* euler = t.get("euler")) {
         ++forms;

@@ -223,3 +223,154 @@ add_test(NAME cli.mean_pipe COMMAND sh -c "cat '${DATA}/mean.txt' | '${QF}' mean
 set_tests_properties(cli.mean_pipe PROPERTIES PASS_REGULAR_EXPRESSION "^0.955790655322597[0-9]* 0 0 0.294047994718548[0-9]*\n$")
 add_test(NAME cli.align_pipe COMMAND sh -c "grep -v '^#' '${DATA}/align.txt' | '${QF}' align --json")
 set_tests_properties(cli.align_pipe PROPERTIES PASS_REGULAR_EXPRESSION "\"quat\":\\[0.7071067811865476,0.0,0.0,0.7071067811865476\\]")
+
+# ---- Wrong without a word, before (each of these failed on the tool as it was) ----
+# A failed write is an error: /dev/full, and a file size limit (ulimit -f 4: 4096 bytes).
+foreach(cmd "convert --from quat --to rotvec -- 1 0 0 0" "example" "frames ${SEED} --from A --to B"
+            "slerp --t 0.5 -- 1 0 0 0 0 0 0 1" "inverse -- 1 0 0 0")
+  string(REGEX REPLACE "[^a-z]+" "_" tag "${cmd}")
+  string(SUBSTRING "${tag}" 0 20 tag)
+  add_test(NAME cli.write_full_${tag} COMMAND sh -c "'${QF}' ${cmd} > /dev/full; echo rc=$?")
+  set_tests_properties(cli.write_full_${tag} PROPERTIES
+    PASS_REGULAR_EXPRESSION "quatframe: cannot write standard output: No space left on device\nrc=1\n|rc=1\nquatframe: cannot write standard output: No space left on device\n")
+endforeach()
+add_test(NAME cli.write_full_mean COMMAND sh -c "'${QF}' mean < '${DATA}/mean.txt' > /dev/full; echo rc=$?")
+set_tests_properties(cli.write_full_mean PROPERTIES PASS_REGULAR_EXPRESSION "No space left on device\n(.|\n)*rc=1")
+add_test(NAME cli.write_full_align COMMAND sh -c "'${QF}' align < '${DATA}/align.txt' > /dev/full; echo rc=$?")
+set_tests_properties(cli.write_full_align PROPERTIES PASS_REGULAR_EXPRESSION "No space left on device\n(.|\n)*rc=1")
+add_test(NAME cli.write_file_size_limit COMMAND sh -c
+  "ulimit -f 4; i=0; while [ $i -lt 1500 ]; do echo '1 0 0 0'; i=$((i+1)); done | '${QF}' convert --from quat --to rotvec > '${CMAKE_CURRENT_BINARY_DIR}/limit.out'; echo rc=$?")
+set_tests_properties(cli.write_file_size_limit PROPERTIES PASS_REGULAR_EXPRESSION "File too large\n(.|\n)*rc=1")
+# --json is JSON Lines: every output line parses (comment and blank lines are dropped).
+add_test(NAME cli.json_lines_parse COMMAND sh -c
+  "'${QF}' convert --from quat --to rotvec --json < '${DATA}/comments.txt' | /usr/bin/python3 -c 'import json,sys; rows=[json.loads(l) for l in sys.stdin]; print(len(rows), rows[1][\"rotvec\"])'")
+set_tests_properties(cli.json_lines_parse PROPERTIES PASS_REGULAR_EXPRESSION "^2 \\[0.0, 0.0, -3.141592653589793\\]\n$")
+# "--" before the numbers keeps their order (the seed: ^B v = (v_y, −v_x, v_z)).
+cli_test(frames_dashes_keep_order RC 0 OUT "^2 1 3\n$" ARGS frames ${SEED} --from A --to B --vector -- -1 2 3)
+cli_test(frames_point_dashes RC 0 OUT "^2 1 3\n$" ARGS frames ${SEED} --from A --to B --point -- -1 2 3)
+# The gimbal lock of a rotation computed elsewhere: scipy's quaternion for ZYX (0.3, π/2, 0.7),
+# made a frame rotation (conjugate, scalar first). The angles still rebuild it (yaw − roll = −0.4).
+cli_test(gimbal_scipy_quaternion RC 0
+  OUT "^0.2636476090008061[0-9]* 1.570796326794896[0-9]* 0.663647609000806[0-9]*  # gimbal lock: the middle angle is [0-9.e-]+ rad from it"
+  ARGS convert --from quat --to euler --seq zyx --intrinsic -- 0.6930117232058353 -0.14048043101898117 -0.6930117232058352 0.1404804310189811)
+cli_test(gimbal_scipy_quaternion_json RC 0 OUT "\"gimbal_lock\":true,\"intrinsic\":true,\"lock_distance\":[0-9.e-]+,"
+  ARGS convert --from quat --to euler --seq zyx --intrinsic --json -- 0.6930117232058353 -0.14048043101898117 -0.6930117232058352 0.1404804310189811)
+# Printed to 4 decimals (as tf tools print), 1.1e-5 off unit norm (--normalize): ZYX (0.3, π/2, 0.7)
+# stays on the lock (its components pair up exactly); ZYX (0.3, π/2 − 1e-3, 0.7) is 1e-3 rad from it:
+# not a lock at scipy's 1e-7, flagged with a looser --gimbal-tolerance, the distance in --json.
+cli_test(gimbal_four_decimals_on_lock RC 0 OUT "\"gimbal_lock\":true,"
+  ARGS convert --normalize --convention ros --from quat --to euler --seq ZYX --json -- 0.1405 0.6930 -0.1405 0.6930)
+cli_test(gimbal_four_decimals_default RC 0 OUT "\"gimbal_lock\":false,\"intrinsic\":true,\"lock_distance\":0.0009[0-9]+,"
+  ARGS convert --normalize --convention ros --from quat --to euler --seq ZYX --json -- 0.1406 0.6927 -0.1403 0.6933)
+cli_test(gimbal_four_decimals_tolerance RC 0 OUT "\"gimbal_lock\":true,"
+  ARGS convert --normalize --gimbal-tolerance 1e-2 --convention ros --from quat --to euler --seq ZYX --json -- 0.1406 0.6927 -0.1403 0.6933)
+cli_test(gimbal_text_comment RC 0 OUT "  # gimbal lock: the middle angle is 0.0009[0-9]+ rad from it; first and third are determined only together\n$"
+  ARGS convert --normalize --gimbal-tolerance 1e-2 --convention ros --from quat --to euler --seq ZYX -- 0.1406 0.6927 -0.1403 0.6933)
+
+# ---- Exit codes: 0 success, 1 bad data, 2 bad usage ----
+cli_test(exit_bad_data RC 1 ERR "^quatframe: value 3 'abc' is not a number\n$" ARGS convert --from quat --to quat 1 0 abc 0)
+cli_test(exit_bad_usage RC 2 ERR "^quatframe: unknown format 'quaternion' for --from" ARGS convert --from quaternion --to quat 1 0 0 0)
+cli_test(exit_missing_option RC 2 ERR "^quatframe: --to is required" ARGS convert --from quat 1 0 0 0)
+cli_test(unknown_command RC 2 ERR "^quatframe: unknown command 'cnvert': use one of example, convert," ARGS cnvert --from quat)
+
+# ---- Input hygiene ----
+cli_test(bom_accepted RC 0 STDIN bom.txt OUT "^0 0 0\n$" ARGS convert --from quat --to rotvec)
+cli_test(empty_field RC 1 ERR "^quatframe: value 2 is empty \\(a comma with no number before it\\)\n$" ARGS convert --from quat --to quat -- 1,,0,0,0)
+cli_test(trailing_comma RC 1 ERR "^quatframe: value 5 is empty \\(a comma with no number after it\\)\n$" ARGS convert --from quat --to quat -- 1,0,0,0,)
+cli_test(long_token_cut RC 1 ERR "^quatframe: value 1 'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx…' \\([0-9]+ bytes\\) is not a number\n$"
+  ARGS convert --from rotvec --to quat xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx 0 0)
+cli_test(count_names_order RC 1 ERR "^quatframe: expected 4 values for quat \\(x y z w\\), got 3\n$" ARGS convert --from quat --convention ros --to rotvec 0 0 1)
+cli_test(norm_hint RC 1 ERR "not 1 \\(tolerance 1e-06\\); --tolerance sets how far from 1 a norm may be, --normalize accepts any non-zero value\n$"
+  ARGS convert --from quat --to quat 2 0 0 0)
+cli_test(normalize RC 0 OUT "^0.7071067811865476 0 0 -0.7071067811865476\n$" ARGS convert --normalize --from quat --to quat 2 0 0 -2)
+cli_test(normalize_zero RC 1 ERR "^quatframe: quaternion is zero" ARGS convert --normalize --from quat --to quat 0 0 0 0)
+cli_test(seq_upper_is_intrinsic RC 0 OUT "^0.5 -0.5 -0.5 0.5\n$" ARGS convert --from euler --seq ZYX --degrees --to quat -- -90 90 0)
+cli_test(seq_upper_with_extrinsic RC 2 ERR "^quatframe: --seq ZYX is intrinsic \\(scipy's upper case\\) but --extrinsic was given"
+  ARGS convert --from euler --seq ZYX --extrinsic --to quat -- 0 0 0)
+cli_test(seq_mixed_case RC 2 ERR "mixed case" ARGS convert --from euler --seq Zyx --intrinsic --to quat -- 0 0 0)
+
+# ---- Conventions by name (both the quaternion and the matrix) ----
+# B = A turned 90° about z: frame ^A_B q = (√2/2, 0, 0, −√2/2); ROS/scipy: x y z w = (0, 0, √2/2, √2/2).
+cli_test(convention_ros_in RC 0 OUT "^0.7071067811865476 0 0 -0.7071067811865476\n$"
+  ARGS convert --from quat --from-convention ros --to quat -- 0 0 0.7071067811865476 0.7071067811865476)
+cli_test(convention_ros_out RC 0 OUT "^0 0 0.7071067811865476 0.7071067811865476\n$"
+  ARGS convert --from axis-angle --degrees --to quat --convention ros -- 0 0 1 90)
+cli_test(convention_eigen_out RC 0 OUT "^0.7071067811865476 0 0 0.7071067811865476\n$"
+  ARGS convert --from axis-angle --degrees --to quat --convention eigen -- 0 0 1 90)
+cli_test(convention_jpl_out RC 0 OUT "^0 0 0.7071067811865476 0.7071067811865476\n$"
+  ARGS convert --from axis-angle --degrees --to quat --convention jpl -- 0 0 1 90)
+# The matrix too: scipy's as_matrix() of a 90° turn about z is [[0,-1,0],[1,0,0],[0,0,1]], the transpose of ^A_B M.
+cli_test(convention_scipy_matrix RC 0 OUT "^${N} -1 0 1 ${N} 0 0 0 1\n$"
+  ARGS convert --from axis-angle --degrees --to matrix --convention scipy -- 0 0 1 90)
+cli_test(convention_frame_matrix RC 0 OUT "^${N} 1 0 -1 ${N} 0 0 0 1\n$"
+  ARGS convert --from axis-angle --degrees --to matrix -- 0 0 1 90)
+cli_test(convention_json RC 0 OUT "^\\{\"active\":true,\"convention\":\"ros\",\"order\":\"xyzw\",\"quat\":"
+  ARGS convert --from axis-angle --degrees --to quat --convention ros --json -- 0 0 1 90)
+cli_test(convention_unknown RC 2 ERR "^quatframe: unknown convention 'ros2' for --convention" ARGS convert --from quat --to quat --convention ros2 1 0 0 0)
+# ROS roll, pitch, yaw (tf2's setRPY / getRPY: extrinsic x y z).
+cli_test(seq_rpy RC 0 OUT "^10 20 30\n$" ARGS convert --from euler --from-seq ZYX --degrees --to euler --to-seq rpy -- 30 20 10)
+# Between two Euler sequences: intrinsic ZYX (30, 20, 10) is extrinsic xyz (10, 20, 30); --intrinsic or
+# --extrinsic applies to both sides, scipy's upper case to one.
+cli_test(euler_to_euler RC 0 OUT "^10 20 30\n$" ARGS convert --from euler --from-seq ZYX --to euler --to-seq xyz --extrinsic --degrees -- 30 20 10)
+cli_test(euler_to_euler_same_frame RC 0 OUT "^-1.116054677004637[0-9]* 22.24218091030951[0-9]* 28.45177525658549[0-9]*\n$"
+  ARGS convert --from euler --from-seq zyx --intrinsic --to euler --to-seq xyz --degrees -- 30 20 10)
+
+# ---- Tabular data ----
+# A ROS IMU log: stamp,qx,qy,qz,qw → stamp,roll,pitch,yaw in degrees (values: scipy's
+# Rotation.from_quat(q).as_euler('xyz', degrees=True), see tests/cli/scipy_check.py).
+cli_test(columns_imu_csv RC 0 STDIN imu.csv
+  OUT "^stamp,roll,pitch,yaw,gimbal_lock\n1.5,0,0,0,false\n2.0,0,0,90,false\n2.5,0,90,0,true\n$"
+  ARGS convert --from quat --convention ros --columns 2-5 --header --to euler --seq rpy --degrees)
+cli_test(columns_json RC 0 STDIN imu.csv OUT "^\\{\"euler\":\\{\"angles\":\\[0.0,0.0,0.0\\],.*\"fields\":\\{\"stamp\":\"1.5\"\\}\\}\n"
+  ARGS convert --from quat --convention ros --columns 2-5 --header --to euler --seq rpy --degrees --json)
+cli_test(columns_tsv RC 0 STDIN imu.csv OUT "^stamp\troll\tpitch\tyaw\tgimbal_lock\n1.5\t0\t0\t0\tfalse\n"
+  ARGS convert --from quat --convention ros --columns 2-5 --header --delimiter tab --to euler --seq rpy --degrees)
+cli_test(columns_missing RC 1 ERR "^quatframe: line 1 \\(the header\\): --columns names field 6, the header has 5\n$" STDIN imu.csv
+  ARGS convert --from quat --convention ros --columns 4-7 --header --to euler --seq rpy)
+cli_test(columns_bad_list RC 2 ERR "^quatframe: --columns '2-x'" ARGS convert --from quat --to quat --columns 2-x)
+cli_test(delimiter_csv_out RC 0 OUT "^0,0,0.7071067811865476,0.7071067811865476\n$"
+  ARGS convert --from axis-angle --degrees --to quat --convention ros --delimiter comma -- 0 0 1 90)
+
+# ---- Operations on streams ----
+# The seed: ^A_C q = ^B_C q ⊗ ^A_B q; chained A → B (z 90°) then B → C gives C, A's y 90°.
+cli_test(compose_seed RC 0 OUT "^0.7071067811865476 0 -0.7071067811865476 0\n$"
+  ARGS compose -- 0.7071067811865476 0 0 -0.7071067811865476 0.5 -0.5 -0.5 0.5)
+cli_test(compose_fixed_first RC 0 OUT "^0.7071067811865476 0 -0.7071067811865476 0\n$"
+  ARGS compose --first 0.7071067811865476,0,0,-0.7071067811865476 -- 0.5 -0.5 -0.5 0.5)
+cli_test(compose_first_and_then RC 2 ERR "^quatframe: give --first or --then, not both\n$"
+  ARGS compose --first 1,0,0,0 --then 1,0,0,0)
+cli_test(compose_fixed_then RC 0 OUT "^0.7071067811865476 0 -0.7071067811865476 0\n$"
+  ARGS compose --then 0.5,-0.5,-0.5,0.5 -- 0.7071067811865476 0 0 -0.7071067811865476)
+cli_test(inverse_seed RC 0 OUT "^0.7071067811865476 0 0 0.7071067811865476\n$" ARGS inverse -- 0.7071067811865476 0 0 -0.7071067811865476)
+# A's origin in B is (0, −1, 0), to the long double's rounding (1e-19 where the answer is 0).
+cli_test(inverse_transform RC 0 OUT "^(0|-?[0-9.]+e-(19|2[0-9])) -1 0 0 0 0.7071067811865476 0.7071067811865476\n$"
+  ARGS inverse --format xyz-quat --convention ros -- 1 0 0 0 0 -0.7071067811865476 0.7071067811865476)
+# The seed's ⑥: ^A_C q and ^B_C q as given (the active quaternions of A and B relative to C).
+cli_test(relative_seed RC 0 OUT "^90 -1 0 0 0 0 1\n$"
+  ARGS relative --convention eigen --degrees -- 0.7071067811865476 0 -0.7071067811865476 0 0.5 -0.5 -0.5 0.5)
+cli_test(apply_seed RC 0 OUT "^0 -1 0\n$" ARGS apply --by 0.7071067811865476,0,0,-0.7071067811865476 --carry a-to-b -- 1 0 0)
+cli_test(apply_back RC 0 OUT "^1 0 0\n$" ARGS apply --by 0.7071067811865476,0,0,-0.7071067811865476 --carry b-to-a -- 0 -1 0)
+cli_test(apply_points_tf RC 0 OUT "^1 1 0\n$" ARGS apply --format xyz-quat --convention ros --by 1,0,0,0,0,0.7071067811865476,0.7071067811865476 --carry b-to-a --points -- 1 0 0)
+cli_test(apply_needs_carry RC 2 ERR "--carry is required" ARGS apply --by 1,0,0,0 -- 1 0 0)
+cli_test(slerp_many RC 0 OUT "^1 0 0 0\n0.9238795325112867 0 0 0.3826834323650898\n0.7071067811865476 0 0 0.7071067811865476\n$"
+  ARGS slerp --t 0,0.5,1 -- 1 0 0 0 0.7071067811865476 0 0 0.7071067811865476)
+
+# ---- Rigid transforms ----
+# B's origin at (1, 2, 3) in A, B = A turned 90° about z. Active 4×4 (ROS, Eigen): [R t; 0 1].
+cli_test(transform_to_matrix4 RC 0 OUT "^${N} -1 0 1 1 ${N} 0 2 0 0 1 3 0 0 0 1\n$"
+  ARGS convert --from xyz-ypr --degrees --to matrix4 --convention ros -- 1 2 3 90 0 0)
+# Frame form: ^A_B T carries A to B, its last column A's origin in B = −M·(1, 2, 3) = (−2, 1, −3).
+cli_test(transform_frame_matrix4 RC 0 OUT "^${N} 1 0 -2 -1 ${N} 0 1 0 0 1 -3 0 0 0 1\n$"
+  ARGS convert --from xyz-ypr --degrees --to matrix4 -- 1 2 3 90 0 0)
+cli_test(matrix4_round_trip RC 0 OUT "^1 2 3 0 0 0.7071067811865476 0.7071067811865476\n$"
+  ARGS convert --from matrix4 --to xyz-quat --convention ros -- 0 -1 0 1 1 0 0 2 0 0 1 3 0 0 0 1)
+cli_test(transform_lost RC 1 ERR "^quatframe: the input's translation \\(1 2 3\\) would be lost in quat"
+  ARGS convert --from xyz-ypr --to quat -- 1 2 3 0 0 0)
+cli_test(matrix4_bad_row RC 1 ERR "^quatframe: matrix4's last row is 0 0 1 1, not 0 0 0 1\n$"
+  ARGS convert --from matrix4 --to xyz-quat -- 1 0 0 0 0 1 0 0 0 0 1 0 0 0 1 1)
+# A camera extrinsic pasted from tf2_echo into a frames file with convention = "ros": the camera's
+# optical axis (z) points along base_link's x; its origin is (0.1, 0, 0.5).
+cli_test(frames_ros_file_point RC 0 OUT "^1.1 0 0.5\n$" ARGS frames ${DATA}/tf_camera.toml --from camera --to base_link --point 0 0 1)
+cli_test(frames_ros_echo RC 0
+  OUT "^camera relative to base_link \\(ros convention, as tf2_echo base_link camera prints it\\).*\n- Translation: \\[0.1, 0, 0.5\\]\n- Rotation: in Quaternion \\(xyzw\\) \\[-0.5, 0.5, -0.5, 0.5\\]\n- Rotation: in RPY \\(radian\\) \\[-1.570796326794896[0-9]*, 0, -1.570796326794896[0-9]*\\]\n"
+  ARGS frames ${DATA}/tf_camera.toml --from base_link --to camera --convention ros)

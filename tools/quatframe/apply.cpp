@@ -46,7 +46,9 @@ void run(const ApplyArgs& a) {
     } else {
       y = transform(q, x) + pose.origin_B_in_A;  // A coordinates of a point given in B
     }
-    for (int i = 0; i < 3; ++i) r.push(y(i));
+    // Components below 1e-15 of the largest are rounding residue of the rotation (as in frames).
+    const Real largest = y.cwiseAbs().maxCoeff();
+    for (int i = 0; i < 3; ++i) r.push(std::abs(y(i)) <= Real(1e-15) * largest ? Real(0) : y(i));
     if (so.mode == Mode::json) {
       r.json = {{a.points ? "point" : "vector", {json_number(y(0)), json_number(y(1)), json_number(y(2))}}};
     }

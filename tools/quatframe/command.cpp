@@ -1,5 +1,6 @@
 #include "command.hpp"
 
+#include <cctype>
 #include <cstdio>
 
 #include <fmt/format.h>
@@ -81,6 +82,12 @@ void RotationOptions::resolve(Side& in, Side& out) const {
   if (extrinsic) frame = EulerFrame::extrinsic;
   const bool any_euler = in.format == Format::euler || out.format == Format::euler;
   if (!any_euler && (!seq.empty() || frame)) throw UsageError("--seq, --intrinsic and --extrinsic apply only to euler");
+  const auto lower_case_euler = [&](const Side& s, const std::string& own) {
+    const std::string& name = seq.empty() ? own : seq;
+    return s.format == Format::euler && !name.empty() && name != "rpy" &&
+           std::islower(static_cast<unsigned char>(name[0])) != 0;
+  };
+  const bool lower_side_takes_flag = lower_case_euler(in, from_seq) || lower_case_euler(out, to_seq);
   const auto side_seq = [&](Side& s, const std::string& own, const char* option) {
     if (s.format != Format::euler) {
       if (!own.empty()) throw UsageError(fmt::format("{} applies only to an euler side", option));
@@ -92,7 +99,10 @@ void RotationOptions::resolve(Side& in, Side& out) const {
                                    "with --intrinsic or --extrinsic, scipy's upper case (ZYX, intrinsic), or rpy",
                                    option));
     }
-    resolve_sequence(s, name, frame, seq.empty() ? option : "--seq");
+    // --intrinsic/--extrinsic go to lower-case sequences; an upper-case one (scipy's intrinsic)
+    // sees the flag only when no lower-case side takes it, so that a contradiction is an error.
+    const bool upper = !name.empty() && std::isupper(static_cast<unsigned char>(name[0])) != 0;
+    resolve_sequence(s, name, upper && lower_side_takes_flag ? std::nullopt : frame, seq.empty() ? option : "--seq");
   };
   side_seq(in, from_seq, "--from-seq");
   side_seq(out, to_seq, "--to-seq");
