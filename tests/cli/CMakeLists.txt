@@ -318,14 +318,14 @@ cli_test(euler_to_euler_same_frame RC 0 OUT "^-1.116054677004637[0-9]* 22.242180
 # ---- Tabular data ----
 # A ROS IMU log: stamp,qx,qy,qz,qw → stamp,roll,pitch,yaw in degrees (values: scipy's
 # Rotation.from_quat(q).as_euler('xyz', degrees=True), see tests/cli/scipy_check.py).
-cli_test(columns_imu_csv RC 0 STDIN imu.csv
+cli_test(columns_imu_csv RC 0 STDIN ../../../examples/data/imu.csv
   OUT "^stamp,roll,pitch,yaw,gimbal_lock\n1.5,0,0,0,false\n2.0,0,0,90,false\n2.5,0,90,0,true\n$"
   ARGS convert --from quat --convention ros --columns 2-5 --header --to euler --seq rpy --degrees)
-cli_test(columns_json RC 0 STDIN imu.csv OUT "^\\{\"euler\":\\{\"angles\":\\[0.0,0.0,0.0\\],.*\"fields\":\\{\"stamp\":\"1.5\"\\}\\}\n"
+cli_test(columns_json RC 0 STDIN ../../../examples/data/imu.csv OUT "^\\{\"euler\":\\{\"angles\":\\[0.0,0.0,0.0\\],.*\"fields\":\\{\"stamp\":\"1.5\"\\}\\}\n"
   ARGS convert --from quat --convention ros --columns 2-5 --header --to euler --seq rpy --degrees --json)
-cli_test(columns_tsv RC 0 STDIN imu.csv OUT "^stamp\troll\tpitch\tyaw\tgimbal_lock\n1.5\t0\t0\t0\tfalse\n"
+cli_test(columns_tsv RC 0 STDIN ../../../examples/data/imu.csv OUT "^stamp\troll\tpitch\tyaw\tgimbal_lock\n1.5\t0\t0\t0\tfalse\n"
   ARGS convert --from quat --convention ros --columns 2-5 --header --delimiter tab --to euler --seq rpy --degrees)
-cli_test(columns_missing RC 1 ERR "^quatframe: line 1 \\(the header\\): --columns names field 6, the header has 5\n$" STDIN imu.csv
+cli_test(columns_missing RC 1 ERR "^quatframe: line 1 \\(the header\\): --columns names field 6, the header has 5\n$" STDIN ../../../examples/data/imu.csv
   ARGS convert --from quat --convention ros --columns 4-7 --header --to euler --seq rpy)
 cli_test(columns_bad_list RC 2 ERR "^quatframe: --columns '2-x'" ARGS convert --from quat --to quat --columns 2-x)
 cli_test(delimiter_csv_out RC 0 OUT "^0,0,0.7071067811865476,0.7071067811865476\n$"
@@ -370,7 +370,12 @@ cli_test(matrix4_bad_row RC 1 ERR "^quatframe: matrix4's last row is 0 0 1 1, no
   ARGS convert --from matrix4 --to xyz-quat -- 1 0 0 0 0 1 0 0 0 0 1 0 0 0 1 1)
 # A camera extrinsic pasted from tf2_echo into a frames file with convention = "ros": the camera's
 # optical axis (z) points along base_link's x; its origin is (0.1, 0, 0.5).
-cli_test(frames_ros_file_point RC 0 OUT "^1.1 0 0.5\n$" ARGS frames ${DATA}/tf_camera.toml --from camera --to base_link --point 0 0 1)
+cli_test(frames_ros_file_point RC 0 OUT "^1.1 0 0.5\n$" ARGS frames ${PROJECT_SOURCE_DIR}/examples/frames/tf_camera.toml --from camera --to base_link --point 0 0 1)
 cli_test(frames_ros_echo RC 0
   OUT "^camera relative to base_link \\(ros convention, as tf2_echo base_link camera prints it\\).*\n- Translation: \\[0.1, 0, 0.5\\]\n- Rotation: in Quaternion \\(xyzw\\) \\[-0.5, 0.5, -0.5, 0.5\\]\n- Rotation: in RPY \\(radian\\) \\[-1.570796326794896[0-9]*, 0, -1.570796326794896[0-9]*\\]\n"
-  ARGS frames ${DATA}/tf_camera.toml --from base_link --to camera --convention ros)
+  ARGS frames ${PROJECT_SOURCE_DIR}/examples/frames/tf_camera.toml --from base_link --to camera --convention ros)
+
+# The tool against scipy (python3-scipy) on the cookbook's tasks, and the cookbook itself: every
+# command in docs/cookbook.md run and its output compared.
+add_test(NAME cli.scipy_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_check.py ${QF} ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.cookbook COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cookbook.py ${QF} ${PROJECT_SOURCE_DIR})
