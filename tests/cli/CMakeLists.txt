@@ -20,7 +20,9 @@ function(cli_test name)
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake -- ${QF} ${T_ARGS})
 endfunction()
 
-set(N "-?[0-9.]+(e-?[0-9]+)?")  # one number
+# A value whose exact answer is 0, computed to rounding: 0, or at most ~1e-16 (the tool computes in
+# long double and the input √2/2 is itself rounded to double).
+set(ZERO "(0|0.0|-?[1-9](\\.[0-9]+)?e-(1[6-9]|2[0-9]))")
 
 # --help and --version
 cli_test(help RC 0 OUT "convert" ARGS --help)
@@ -52,9 +54,9 @@ cli_test(axis_angle_to_quat RC 0 OUT "^0.7071067811865476 0 0 -0.707106781186547
 cli_test(quat_to_axis_angle RC 0 OUT "^0 0 1 90\n$"
   ARGS convert --from quat --to axis-angle --degrees 0.7071067811865476 0 0 -0.7071067811865476)
 cli_test(matrix_to_quat RC 0 OUT "^0.5 -0.5 -0.5 0.5\n$" ARGS convert --from matrix --to quat -- 0 0 -1 1 0 0 0 -1 0)
-cli_test(quat_to_matrix RC 0 OUT "^${N} 1 0 -1 ${N} 0 0 0 1\n$"
+cli_test(quat_to_matrix RC 0 OUT "^${ZERO} 1 0 -1 ${ZERO} 0 0 0 1\n$"
   ARGS convert --from quat --to matrix 0.7071067811865476 0 0 -0.7071067811865476)
-cli_test(quat_to_matrix_json RC 0 OUT "^\\{\"matrix\":\\[\\[${N},1.0,0.0\\],\\[-1.0,${N},0.0\\],\\[0.0,0.0,1.0\\]\\]\\}\n$"
+cli_test(quat_to_matrix_json RC 0 OUT "^\\{\"matrix\":\\[\\[${ZERO},1.0,0.0\\],\\[-1.0,${ZERO},0.0\\],\\[0.0,0.0,1.0\\]\\]\\}\n$"
   ARGS convert --from quat --to matrix --json 0.7071067811865476 0 0 -0.7071067811865476)
 cli_test(rotvec_to_quat_json RC 0 OUT "^\\{\"quat\":\\[0.7071067811865476,0.0,0.0,-0.7071067811865476\\]\\}\n$"
   ARGS convert --from rotvec --to quat --json --degrees 0 0 90)
@@ -143,7 +145,7 @@ cli_test(frames_tree_json RC 0 OUT "^\\{\"frames\":.\\{\"moving\":false,\"name\"
 cli_test(frames_vector_seed RC 0 OUT "^0 -1 0\n$" ARGS frames ${SEED} --from A --to B --vector 1 0 0)
 cli_test(frames_vector_a_in_c RC 0 OUT "^0 0 1\n$" ARGS frames ${SEED} --from A --to C --vector 1 0 0)
 cli_test(frames_vector_b_in_c RC 0 OUT "^0 1 0\n$" ARGS frames ${SEED} --from B --to C --vector 1 0 0)
-cli_test(frames_vector_json RC 0 OUT "^\\{\"vector\":\\[${N},-1.0,0.0\\]\\}\n$" ARGS frames ${SEED} --from A --to B --vector 1 0 0 --json)
+cli_test(frames_vector_json RC 0 OUT "^\\{\"vector\":\\[${ZERO},-1.0,0.0\\]\\}\n$" ARGS frames ${SEED} --from A --to B --vector 1 0 0 --json)
 cli_test(frames_vectors_stdin RC 0 STDIN vectors.txt OUT "^0 -1 0\n# comment\n1 0 0\n0 0 1\n$" ARGS frames ${SEED} --from A --to B --vector)
 cli_test(frames_vectors_bad_line RC nonzero STDIN vectors_bad.txt OUT "^0 -1 0\n$"
   ERR "^quatframe: line 2: value 3 'x' is not a number\n$" ARGS frames ${SEED} --from A --to B --vector)
@@ -211,9 +213,9 @@ cli_test(mean_bad_line RC nonzero STDIN mean_bad.txt OUT "^$"
   ERR "^quatframe: line 3: expected 4 numbers \\(quat \\(w x y z\\)\\) or 5 \\(with a weight\\), got 3\n$" ARGS mean)
 cli_test(mean_bad_weight RC nonzero STDIN mean_bad_weight.txt ERR "^quatframe: line 2: weight -2 is not a finite number" ARGS mean)
 cli_test(mean_empty RC nonzero ERR "^quatframe: no rotations to average on standard input\n$" ARGS mean)
-cli_test(align_file RC 0 STDIN align.txt OUT "^0.7071067811865476 0 0 0.7071067811865476\n# rssd ${N}\n$" ARGS align)
+cli_test(align_file RC 0 STDIN align.txt OUT "^0.7071067811865476 0 0 0.7071067811865476\n# rssd ${ZERO}\n$" ARGS align)
 cli_test(align_json RC 0 STDIN align.txt
-  OUT "^\\{\"count\":3,\"covariance\":\\[\\[0.3333333333333333,0.0,0.0\\],\\[0.0,0.3333333333333333,0.0\\],\\[0.0,0.0,0.5\\]\\],\"quat\":\\[0.7071067811865476,0.0,0.0,0.7071067811865476\\],\"rssd\":${N},\"unique\":true\\}\n$"
+  OUT "^\\{\"count\":3,\"covariance\":\\[\\[0.3333333333333333,0.0,0.0\\],\\[0.0,0.3333333333333333,0.0\\],\\[0.0,0.0,0.5\\]\\],\"quat\":\\[0.7071067811865476,0.0,0.0,0.7071067811865476\\],\"rssd\":${ZERO},\"unique\":true\\}\n$"
   ARGS align --json)
 cli_test(align_antiparallel RC 0 STDIN align_one.txt OUT "^0 0 0 1\n# rssd 0\n# not unique: " ARGS align)
 cli_test(align_bad_line RC nonzero STDIN align_bad.txt OUT "^$"
@@ -300,9 +302,9 @@ cli_test(convention_eigen_out RC 0 OUT "^0.7071067811865476 0 0 0.70710678118654
 cli_test(convention_jpl_out RC 0 OUT "^0 0 0.7071067811865476 0.7071067811865476\n$"
   ARGS convert --from axis-angle --degrees --to quat --convention jpl -- 0 0 1 90)
 # The matrix too: scipy's as_matrix() of a 90° turn about z is [[0,-1,0],[1,0,0],[0,0,1]], the transpose of ^A_B M.
-cli_test(convention_scipy_matrix RC 0 OUT "^${N} -1 0 1 ${N} 0 0 0 1\n$"
+cli_test(convention_scipy_matrix RC 0 OUT "^${ZERO} -1 0 1 ${ZERO} 0 0 0 1\n$"
   ARGS convert --from axis-angle --degrees --to matrix --convention scipy -- 0 0 1 90)
-cli_test(convention_frame_matrix RC 0 OUT "^${N} 1 0 -1 ${N} 0 0 0 1\n$"
+cli_test(convention_frame_matrix RC 0 OUT "^${ZERO} 1 0 -1 ${ZERO} 0 0 0 1\n$"
   ARGS convert --from axis-angle --degrees --to matrix -- 0 0 1 90)
 cli_test(convention_json RC 0 OUT "^\\{\"active\":true,\"convention\":\"ros\",\"order\":\"xyzw\",\"quat\":"
   ARGS convert --from axis-angle --degrees --to quat --convention ros --json -- 0 0 1 90)
@@ -357,10 +359,10 @@ cli_test(slerp_many RC 0 OUT "^1 0 0 0\n0.9238795325112867 0 0 0.382683432365089
 
 # ---- Rigid transforms ----
 # B's origin at (1, 2, 3) in A, B = A turned 90° about z. Active 4×4 (ROS, Eigen): [R t; 0 1].
-cli_test(transform_to_matrix4 RC 0 OUT "^${N} -1 0 1 1 ${N} 0 2 0 0 1 3 0 0 0 1\n$"
+cli_test(transform_to_matrix4 RC 0 OUT "^${ZERO} -1 0 1 1 ${ZERO} 0 2 0 0 1 3 0 0 0 1\n$"
   ARGS convert --from xyz-ypr --degrees --to matrix4 --convention ros -- 1 2 3 90 0 0)
 # Frame form: ^A_B T carries A to B, its last column A's origin in B = −M·(1, 2, 3) = (−2, 1, −3).
-cli_test(transform_frame_matrix4 RC 0 OUT "^${N} 1 0 -2 -1 ${N} 0 1 0 0 1 -3 0 0 0 1\n$"
+cli_test(transform_frame_matrix4 RC 0 OUT "^${ZERO} 1 0 -2 -1 ${ZERO} 0 1 0 0 1 -3 0 0 0 1\n$"
   ARGS convert --from xyz-ypr --degrees --to matrix4 -- 1 2 3 90 0 0)
 cli_test(matrix4_round_trip RC 0 OUT "^1 2 3 0 0 0.7071067811865476 0.7071067811865476\n$"
   ARGS convert --from matrix4 --to xyz-quat --convention ros -- 0 -1 0 1 1 0 0 2 0 0 1 3 0 0 0 1)
