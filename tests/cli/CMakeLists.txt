@@ -375,7 +375,7 @@ cli_test(matrix4_bad_row RC 1 ERR "^quatframe: matrix4's last row is 0 0 1 1, no
 cli_test(frames_ros_file_point RC 0 OUT "^1.1 0 0.5\n$" ARGS frames ${PROJECT_SOURCE_DIR}/examples/frames/tf_camera.toml --from camera --to base_link --point 0 0 1)
 cli_test(frames_ros_echo RC 0
   OUT "^camera relative to base_link \\(ros convention, as tf2_echo base_link camera prints it\\).*\n- Translation: \\[0.1, 0, 0.5\\]\n- Rotation: in Quaternion \\(xyzw\\) \\[-0.5, 0.5, -0.5, 0.5\\]\n- Rotation: in RPY \\(radian\\) \\[-1.570796326794896[0-9]*, 0, -1.570796326794896[0-9]*\\]\n"
-  ARGS frames ${PROJECT_SOURCE_DIR}/examples/frames/tf_camera.toml --from base_link --to camera --convention ros)
+  ARGS frames ${PROJECT_SOURCE_DIR}/examples/frames/tf_camera.toml --from camera --to base_link --convention ros)
 
 # The tool against scipy (python3-scipy) on the cookbook's tasks, and the cookbook itself: every
 # command in docs/cookbook.md run and its output compared.

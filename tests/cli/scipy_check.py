@@ -64,8 +64,9 @@ for p in [np.array([0.0, 0.0, 1.0]), rng.normal(size=3), rng.normal(size=3)]:
     out = run("frames", f"{data}/examples/frames/tf_camera.toml", "--from", "camera", "--to", "base_link", "--point", "--",
               *(repr(float(x)) for x in p))
     close(f"tf camera point {p}", [float(x) for x in out.split()], Rotation.from_quat(q_cam).apply(p) + t_cam, 1e-15)
-# tf2_echo base_link camera prints the camera relative to base_link: the same numbers back.
-out = run("frames", f"{data}/examples/frames/tf_camera.toml", "--from", "base_link", "--to", "camera", "--convention", "ros", "--json")
+# frames --from camera --to base_link --convention ros prints what tf2_echo base_link camera prints:
+# the camera relative to base_link, the numbers pasted into the file.
+out = run("frames", f"{data}/examples/frames/tf_camera.toml", "--from", "camera", "--to", "base_link", "--convention", "ros", "--json")
 import json
 
 j = json.loads(out)

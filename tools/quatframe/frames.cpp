@@ -97,17 +97,17 @@ std::string bracketed(std::initializer_list<Real> values) {
   return s + "]";
 }
 
-/// The transform as tf2_echo prints it: `to` relative to `from` (tf2_echo FROM TO), active,
-/// translation = origin of `to` in `from`; the quaternion in the convention's order.
+/// The transform as `tf2_echo TO FROM` prints it (tf2's lookupTransform(TO, FROM)): FROM relative
+/// to TO, which carries FROM coordinates into TO, as --vector and --point do. The translation is
+/// FROM's origin in TO; the active quaternion (the convention's order) has the numbers of
+/// ^from_to q; roll, pitch, yaw are those of FROM relative to TO.
 void print_active(const Pose& t, const FramesOptions& o, Output& out) {
-  const Quaternion<Real> q = canonical(t.rotation);  // ^from_to q
-  const Matrix3<Real> m = matrix_from_quaternion(q);
-  const V origin = -(m.transpose() * t.translation);  // to's origin in from
-  const Quaternion<Real> a = canonical(active_from_frame(q));
+  const Quaternion<Real> a = canonical(t.rotation);  // ^from_to q = the active quaternion of from in to
+  const V origin = t.translation;                     // from's origin in to
   const bool last = o.convention.scalar_last || o.convention.jpl;
   const EulerAngles<Real> rpy =
-      euler_from_quaternion(q, EulerSequence::parse("xyz"), EulerFrame::extrinsic, o.gimbal_tolerance);
-  const Matrix3<Real> r = m.transpose();  // carries `to` coordinates into `from`
+      euler_from_quaternion(a.conjugate(), EulerSequence::parse("xyz"), EulerFrame::extrinsic, o.gimbal_tolerance);
+  const Matrix3<Real> r = matrix_from_quaternion(a);  // carries `from` coordinates into `to`
   if (o.json) {
     nlohmann::json j{{"from", o.from},
                      {"to", o.to},
@@ -130,7 +130,7 @@ void print_active(const Pose& t, const FramesOptions& o, Output& out) {
   }
   std::string s = fmt::format("{} relative to {} ({} convention, as tf2_echo {} {} prints it): carries {} "
                               "coordinates into {}\n",
-                              o.to, o.from, o.convention.name, o.from, o.to, o.to, o.from);
+                              o.from, o.to, o.convention.name, o.to, o.from, o.from, o.to);
   if (o.time) s += fmt::format("At time {}\n", number(*o.time));
   s += "- Translation: " + bracketed({origin(0), origin(1), origin(2)}) + "\n";
   s += fmt::format("- Rotation: in Quaternion ({}) {}\n", last ? "xyzw" : "wxyz",
@@ -270,7 +270,7 @@ void register_frames(CLI::App& app) {
   CLI::App* frames = app.add_subcommand(
       "frames",
       "Frames declared in a TOML file (see examples/frames/seed.toml): print the tree; with --from/--to the\n"
-      "transform to <- from (quaternion, matrix, Euler angles, origin; --convention ros prints what tf2_echo FROM TO\n"
+      "transform to <- from (quaternion, matrix, Euler angles, origin; --convention ros prints what tf2_echo TO FROM\n"
       "prints); with --vector or --point, carry one (or, given no numbers, one per line of standard input) from\n"
       "--from coordinates to --to coordinates; with --relative A B --global G, the seed's ⑥: the turn from A to B,\n"
       "its axis in G and in A.");
@@ -296,7 +296,7 @@ void register_frames(CLI::App& app) {
   frames->add_flag("--json", fo.json, "JSON output");
   frames->add_option("--convention", a->convention,
                      "How the transform is printed: frame (default, the seed's ^from_to q) or ros, scipy, eigen "
-                     "(active: translation, quaternion, rpy and 4x4 matrix as tf2_echo FROM TO prints them)");
+                     "(active: translation, quaternion, rpy and 4x4 matrix as tf2_echo TO FROM prints them)");
   frames->add_option("--gimbal-tolerance", fo.gimbal_tolerance, "Report a gimbal lock this close (radians) to it")
       ->check(CLI::NonNegativeNumber);
   frames->add_option("values", a->values, "The numbers of --vector or --point, after --");

@@ -216,7 +216,7 @@ std::string value_names(const Side& s) {
 std::vector<std::string> column_names(const Side& s, bool delimited) {
   const Convention& c = s.convention;
   const bool last = c.scalar_last || c.jpl;
-  const std::vector<std::string> quat =
+  std::vector<std::string> quat =
       last ? std::vector<std::string>{"qx", "qy", "qz", "qw"} : std::vector<std::string>{"qw", "qx", "qy", "qz"};
   std::vector<std::string> out;
   switch (s.format) {

@@ -57,10 +57,10 @@ struct Side {
 
 /// What every side shares.
 struct Numeric {
-  bool degrees = false;
   Real tolerance = default_tolerance<Real>();
-  bool normalize = false;  ///< accept any non-zero quaternion (and axis), as scipy does
   Real gimbal_tolerance = gimbal_lock_tolerance<double>();  ///< radians
+  bool degrees = false;
+  bool normalize = false;  ///< accept any non-zero quaternion (and axis), as scipy does
   bool fast = false;       ///< compute in double instead of long double
 };
 
