@@ -234,7 +234,7 @@ foreach(cmd "convert --from quat --to rotvec -- 1 0 0 0" "example" "frames ${SEE
   string(SUBSTRING "${tag}" 0 20 tag)
   add_test(NAME cli.write_full_${tag} COMMAND sh -c "'${QF}' ${cmd} > /dev/full; echo rc=$?")
   set_tests_properties(cli.write_full_${tag} PROPERTIES
-    PASS_REGULAR_EXPRESSION "quatframe: cannot write standard output: No space left on device\nrc=1\n|rc=1\nquatframe: cannot write standard output: No space left on device\n")
+    PASS_REGULAR_EXPRESSION "^(quatframe: cannot write standard output: No space left on device\nrc=1|rc=1\nquatframe: cannot write standard output: No space left on device)\n$")
 endforeach()
 add_test(NAME cli.write_full_mean COMMAND sh -c "'${QF}' mean < '${DATA}/mean.txt' > /dev/full; echo rc=$?")
 set_tests_properties(cli.write_full_mean PROPERTIES PASS_REGULAR_EXPRESSION "No space left on device\n(.|\n)*rc=1")
@@ -381,3 +381,11 @@ cli_test(frames_ros_echo RC 0
 # command in docs/cookbook.md run and its output compared.
 add_test(NAME cli.scipy_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy_check.py ${QF} ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.cookbook COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cookbook.py ${QF} ${PROJECT_SOURCE_DIR})
+cli_test(help_exit_codes RC 0 OUT "Exit status: 0 success, 1 bad data \\(or a failed write\\), 2 bad usage" ARGS --help)
+add_test(NAME cli.help_write_full COMMAND sh -c "'${QF}' --help > /dev/full; echo rc=$?")
+set_tests_properties(cli.help_write_full PROPERTIES PASS_REGULAR_EXPRESSION "cannot write standard output\n(.|\n)*rc=1")
+# --keep-going with --columns: the bad line's marker in its place, the others converted.
+add_test(NAME cli.columns_keep_going COMMAND sh -c
+  "printf 's,qx,qy,qz,qw\\n1,0,0,0,1\\n2,0,x,0,1\\n3,,0,0,1\\n' | '${QF}' convert --from quat --convention ros --columns 2-5 --header --to rotvec --keep-going 2>/dev/null; echo rc=$?")
+set_tests_properties(cli.columns_keep_going PROPERTIES PASS_REGULAR_EXPRESSION
+  "^s,rotvec_x,rotvec_y,rotvec_z\n1,0,0,0\n# error: line 3: field 3 'x' is not a number\n# error: line 4: field 2 is empty\nrc=1\n$")
