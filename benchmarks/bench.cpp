@@ -88,6 +88,31 @@ template <typename T> void product_latency_glm(benchmark::State& s) {
   for (auto _ : s) { for (int i = 0; i < kPool; ++i) acc = acc * P.gp[i]; benchmark::DoNotOptimize(acc); }
   s.SetItemsProcessed(s.iterations() * kPool);
 }
+// The typed product FrameRotation<C, B> * FrameRotation<B, A>, which renormalises (the class
+// invariant): its cost beside the raw product above, in the same run.
+struct FA {};
+struct FB {};
+struct FC {};
+template <typename T> void product_typed_quatframe(benchmark::State& s) {
+  const auto& P = pool<T>();
+  static const auto make = [](const auto& qs, auto tag) {
+    using R = decltype(tag);
+    std::vector<R> out;
+    for (const auto& q : qs) out.push_back(R::from_unit_quaternion_unchecked(q));
+    return out;
+  };
+  static const auto cb = make(P.q, quatframe::FrameRotation<FC, FB, T>());
+  static const auto ba = make(P.p, quatframe::FrameRotation<FB, FA, T>());
+  throughput(s, [&](int i) { return (cb[i] * ba[i]).quaternion(); });
+}
+template <typename T> void product_typed_latency_quatframe(benchmark::State& s) {
+  const auto& P = pool<T>();
+  auto acc = quatframe::FrameRotation<FA, FA, T>::from_unit_quaternion_unchecked(P.q[0]);
+  std::vector<quatframe::FrameRotation<FA, FA, T>> steps;
+  for (const auto& q : P.p) steps.push_back(quatframe::FrameRotation<FA, FA, T>::from_unit_quaternion_unchecked(q));
+  for (auto _ : s) { for (int i = 0; i < kPool; ++i) acc = acc * steps[static_cast<std::size_t>(i)]; benchmark::DoNotOptimize(acc); }
+  s.SetItemsProcessed(s.iterations() * kPool);
+}
 // ---- rotate a vector ----
 template <typename T> void rotate_quatframe(benchmark::State& s) { const auto& P = pool<T>(); throughput(s, [&](int i) { return quatframe::transform(P.q[i], P.v[i]); }); }
 template <typename T> void rotate_eigen(benchmark::State& s) { const auto& P = pool<T>(); throughput(s, [&](int i) { return quatframe::Vector3<T>(P.eq[i] * P.v[i]); }); }
@@ -255,6 +280,7 @@ template <typename T> void batch_compose_eigen(benchmark::State& s) {
 
 QF_OPS(product) QF_PEER(product, eigen) QF_PEER(product, glm)
 QF_OPS(product_latency) QF_PEER(product_latency, eigen) QF_PEER(product_latency, glm)
+QF_OPS(product_typed) QF_OPS(product_typed_latency)
 QF_OPS(rotate) QF_PEER(rotate, eigen) QF_PEER(rotate, glm)
 QF_OPS(rotate_latency) QF_PEER(rotate_latency, eigen) QF_PEER(rotate_latency, glm)
 QF_OPS(quat_to_matrix) QF_PEER(quat_to_matrix, eigen) QF_PEER(quat_to_matrix, glm)

@@ -1,6 +1,8 @@
 // The frame layer: FrameRotation<To, From, T> and relative_rotation, for float and double.
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <type_traits>
 
 #include "test_helpers.hpp"
@@ -104,6 +106,71 @@ TEST(RelativeRotation, AxisInGlobalAndInFirst) {
   const auto same = quatframe::relative_rotation(World_from_A, World_from_A);
   EXPECT_EQ(same.angle, 0.0);
   EXPECT_EQ(same.axis_in_global, V(1, 0, 0));
+}
+
+}  // namespace
+
+namespace {
+
+// The class invariant "unit within a few ε" kept through any number of compositions (Sophus's
+// testUnity, scipy's test_multiplication_stability): composition renormalises.
+template <typename T>
+class CompositionStaysUnit : public ::testing::Test {};
+TYPED_TEST_SUITE(CompositionStaysUnit, Scalars);
+
+TYPED_TEST(CompositionStaysUnit, AMillionSelfCompositions) {
+  using T = TypeParam;
+  const T eps = std::numeric_limits<T>::epsilon();
+  const auto step = FrameRotation<World, World, T>::from_axis_angle(quatframe::Vector3<T>(T(1), T(2), T(3)).normalized(),
+                                                                    T(0.1));
+  auto x = FrameRotation<World, World, T>::identity();
+  T worst = 0;
+  for (int i = 0; i < 1000000; ++i) {
+    x = x * step;
+    worst = std::max(worst, std::abs(x.quaternion().norm() - T(1)));
+  }
+  EXPECT_LE(worst, 4 * eps);
+  // The drifting product is still accepted at the default tolerance (it was refused: 9e-6 off in
+  // float after 1000 products).
+  EXPECT_NO_THROW((FrameRotation<World, World, T>::from_quaternion(x.quaternion())));
+}
+
+TYPED_TEST(CompositionStaysUnit, SquaringFortyTimesKeepsLengths) {
+  using T = TypeParam;
+  const T eps = std::numeric_limits<T>::epsilon();
+  auto x = FrameRotation<World, World, T>::from_euler(quatframe::Vector3<T>(T(0.3), T(-0.2), T(0.9)),
+                                                      EulerSequence::zyx(), EulerFrame::intrinsic);
+  for (int i = 0; i < 40; ++i) x = x * x;
+  EXPECT_LE(std::abs(x.quaternion().norm() - T(1)), 4 * eps);
+  const quatframe::Vector3<T> v(T(3), T(-4), T(12));  // length 13
+  EXPECT_LE(std::abs((x * v).norm() - T(13)), 13 * 8 * eps);
+}
+
+TYPED_TEST(CompositionStaysUnit, SophusUnityOfRandomProducts) {
+  // Sophus test_so3 testUnity: products of random rotations stay rotations (9000 in float).
+  using T = TypeParam;
+  const T eps = std::numeric_limits<T>::epsilon();
+  std::mt19937_64 rng(2026);
+  auto x = FrameRotation<World, World, T>::identity();
+  for (int i = 0; i < 9000; ++i) {
+    x = FrameRotation<World, World, T>::random(rng) * x;
+    ASSERT_LE(std::abs(x.quaternion().squared_norm() - T(1)), 8 * eps) << i;
+  }
+}
+
+TYPED_TEST(CompositionStaysUnit, TransformsStayRigid) {
+  using T = TypeParam;
+  const T eps = std::numeric_limits<T>::epsilon();
+  quatframe::RigidTransform<T> step{
+      quatframe::quaternion_from_axis_angle(quatframe::Vector3<T>(T(0), T(0.6), T(0.8)), T(0.1)),
+      quatframe::Vector3<T>(T(0.1), T(0), T(0))};
+  quatframe::RigidTransform<T> x = quatframe::RigidTransform<T>::identity();
+  T worst = 0;
+  for (int i = 0; i < 1000000; ++i) {
+    x = x * step;
+    worst = std::max(worst, std::abs(x.rotation.norm() - T(1)));
+  }
+  EXPECT_LE(worst, 4 * eps);
 }
 
 }  // namespace

@@ -91,10 +91,11 @@ struct RigidTransform {
   }
 };
 
-/// (C ← B) ∘ (B ← A) = C ← A: rotation ^B_C q ⊗ ^A_B q, translation R_CB · t_BA + t_CB.
+/// (C ← B) ∘ (B ← A) = C ← A: rotation ^B_C q ⊗ ^A_B q (renormalised, as FrameRotation's
+/// product, so that chains of transforms stay rigid), translation R_CB · t_BA + t_CB.
 template <typename T>
 RigidTransform<T> operator*(const RigidTransform<T>& C_from_B, const RigidTransform<T>& B_from_A) {
-  return {C_from_B.rotation * B_from_A.rotation, C_from_B.apply_to_point(B_from_A.translation)};
+  return {renormalized(C_from_B.rotation * B_from_A.rotation), C_from_B.apply_to_point(B_from_A.translation)};
 }
 
 /// Validates a homogeneous 4×4 matrix and returns its transform: the last row must be exactly

@@ -36,6 +36,19 @@ Quaternion<T> canonical(const Quaternion<T>& q) {
   return flip ? -q : q;
 }
 
+/// q scaled back onto the unit sphere by one Newton step for 1/‖q‖: q · (3 − ‖q‖²)/2. For a q
+/// already unit to δ (‖q‖² = 1 + δ) the result is unit to (3/4)δ² plus rounding, so a product of
+/// unit quaternions stays unit within a few ε however many are chained (Sophus renormalises its
+/// products in the same spirit; scipy normalises each one). No square root, no division; not
+/// meant for a q far from unit (a zero q stays zero).
+template <typename T>
+Quaternion<T> renormalized(const Quaternion<T>& q) {
+  // The squared norm as a tree, (w² + x²) + (y² + z²): a shorter dependency chain than a sum in order.
+  const T n2 = (q.w() * q.w() + q.x() * q.x()) + (q.y() * q.y() + q.z() * q.z());
+  const T scale = T(1.5) - T(0.5) * n2;
+  return Quaternion<T>(q.w() * scale, q.x() * scale, q.y() * scale, q.z() * scale);
+}
+
 /// q ⊗ (0, v) ⊗ q*, the seed's ②, for a unit q (not checked). For a frame rotation q = ^A_B q
 /// it carries the coordinates ^A v of a vector to ^B v. Evaluated as
 /// v + 2w(u × v) + 2u × (u × v) with u the vector part: 15 multiplications, same result.
