@@ -32,7 +32,7 @@ struct Record {
     count = 0;
     flag.reset();
     comment.clear();
-    json = nullptr;
+    if (!json.is_null()) json = nullptr;  // only JSON mode fills it
   }
   void push(Real v) { values[count++] = v; }
 };
