@@ -1,6 +1,4 @@
 // quatframe apply: vectors or points carried by one rotation or transform.
-#include <iostream>
-
 #include <quatframe/unit_quaternion.hpp>
 
 #include "command.hpp"
@@ -53,15 +51,7 @@ void run(const ApplyArgs& a) {
       r.json = {{a.points ? "point" : "vector", {json_number(y(0)), json_number(y(1)), json_number(y(2))}}};
     }
   };
-  Output& o = standard_output();
-  if (!a.values.empty()) {
-    Record r;
-    apply(command_line_numbers(a.values), r);
-    write_record_line(o, so, r);
-    return;
-  }
-  std::ios::sync_with_stdio(false);
-  report_bad_lines(stream_records(std::cin, o, so, {"x", "y", "z"}, apply));
+  run_records(a.values, so, {"x", "y", "z"}, apply);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cstdio>
+#include <iostream>
 
 #include <fmt/format.h>
 
@@ -17,6 +18,23 @@ void report_bad_lines(std::size_t bad) {
   standard_output().flush();
   std::fprintf(stderr, "quatframe: %zu bad line%s\n", bad, bad == 1 ? "" : "s");
   exit_status() = 1;
+}
+
+void run_records(const std::vector<std::string>& values, const StreamOptions& options,
+                 const std::vector<std::string>& names, const RecordFn& record_of) {
+  Output& out = standard_output();
+  if (!values.empty()) {
+    if (!options.columns.empty() || options.header) {
+      throw UsageError("--columns and --header read standard input: give no values");
+    }
+    Record r;
+    record_of(command_line_numbers(values), r);
+    write_record_line(out, options, r);
+    return;
+  }
+  std::ios::sync_with_stdio(false);
+  std::cin.tie(nullptr);
+  report_bad_lines(stream_records(std::cin, out, options, names, record_of));
 }
 
 std::vector<Real> command_line_numbers(const std::vector<std::string>& words) { return parse_numbers(words); }

@@ -65,4 +65,10 @@ std::vector<Real> command_line_numbers(const std::vector<std::string>& words);
 /// Finishes a stream that had bad lines under --keep-going: says how many, exit status 1.
 void report_bad_lines(std::size_t bad);
 
+/// The shape of every line-by-line command: the numbers given on the command line make one
+/// record and one line; with none, standard input is streamed (stream_records), one record a
+/// line, and bad lines are reported.
+void run_records(const std::vector<std::string>& values, const StreamOptions& options,
+                 const std::vector<std::string>& names, const RecordFn& record_of);
+
 }  // namespace quatframe::tool

@@ -1,6 +1,4 @@
 // quatframe compose: chains of two rotations or transforms, A → B then B → C.
-#include <iostream>
-
 #include <quatframe/unit_quaternion.hpp>
 
 #include "command.hpp"
@@ -56,15 +54,7 @@ void run(const ComposeArgs& a) {
     }
     write_pose(out, n, chain(read_pose<Real>(in, n, v.data(), k), read_pose<Real>(in, n, v.data() + k, k)), json, r);
   };
-  Output& o = standard_output();
-  if (!a.values.empty()) {
-    Record r;
-    compose(command_line_numbers(a.values), r);
-    write_record_line(o, so, r);
-    return;
-  }
-  std::ios::sync_with_stdio(false);
-  report_bad_lines(stream_records(std::cin, o, so, column_names(out, so.mode != Mode::text), compose));
+  run_records(a.values, so, column_names(out, so.mode != Mode::text), compose);
 }
 
 }  // namespace

@@ -1,6 +1,4 @@
 // quatframe convert: one rotation or rigid transform from one representation (and convention) to another.
-#include <iostream>
-
 #include "command.hpp"
 
 namespace quatframe::tool {
@@ -25,17 +23,7 @@ void run(const ConvertArgs& a) {
       write_pose(out, n, read_pose<Real>(in, n, v.data(), v.size()), json, r);
     }
   };
-  Output& o = standard_output();
-  if (!a.values.empty()) {
-    if (!so.columns.empty() || so.header) throw UsageError("--columns and --header read standard input: give no values");
-    Record r;
-    convert(command_line_numbers(a.values), r);
-    write_record_line(o, so, r);
-    return;
-  }
-  std::ios::sync_with_stdio(false);
-  std::cin.tie(nullptr);
-  report_bad_lines(stream_records(std::cin, o, so, column_names(out, so.mode != Mode::text), convert));
+  run_records(a.values, so, column_names(out, so.mode != Mode::text), convert);
 }
 
 }  // namespace

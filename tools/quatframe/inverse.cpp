@@ -1,6 +1,4 @@
 // quatframe inverse: A relative to B from B relative to A.
-#include <iostream>
-
 #include <quatframe/unit_quaternion.hpp>
 
 #include "command.hpp"
@@ -29,15 +27,7 @@ void run(const InverseArgs& a) {
     inv.has_translation = p.has_translation;
     write_pose(out, n, inv, json, r);
   };
-  Output& o = standard_output();
-  if (!a.values.empty()) {
-    Record r;
-    invert(command_line_numbers(a.values), r);
-    write_record_line(o, so, r);
-    return;
-  }
-  std::ios::sync_with_stdio(false);
-  report_bad_lines(stream_records(std::cin, o, so, column_names(out, so.mode != Mode::text), invert));
+  run_records(a.values, so, column_names(out, so.mode != Mode::text), invert);
 }
 
 }  // namespace

@@ -1,6 +1,4 @@
 // quatframe relative: the seed's ⑥ for two attitudes a line — the turn from A to B, its axis in G and in A.
-#include <iostream>
-
 #include <quatframe/attitude.hpp>
 
 #include "command.hpp"
@@ -47,15 +45,7 @@ void run(const RelativeArgs& a) {
     }
   };
   const std::vector<std::string> names{"angle", "axis_G_x", "axis_G_y", "axis_G_z", "axis_A_x", "axis_A_y", "axis_A_z"};
-  Output& o = standard_output();
-  if (!a.values.empty()) {
-    Record r;
-    relative(command_line_numbers(a.values), r);
-    write_record_line(o, so, r);
-    return;
-  }
-  std::ios::sync_with_stdio(false);
-  report_bad_lines(stream_records(std::cin, o, so, names, relative));
+  run_records(a.values, so, names, relative);
 }
 
 }  // namespace
