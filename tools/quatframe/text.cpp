@@ -101,12 +101,15 @@ bool is_blank_or_comment(std::string_view line) {
   return true;
 }
 
-void append_number(std::string& out, Real v) {
+char* write_number(char* first, char* last, Real v) {
   double d = static_cast<double>(v);
   if (d == 0) d = 0;  // no "-0"
-  char buf[32];
-  const auto result = std::to_chars(buf, buf + sizeof buf, d);
-  out.append(buf, result.ptr);
+  return std::to_chars(first, last, d).ptr;
+}
+
+void append_number(std::string& out, Real v) {
+  char buf[kNumberChars] = {};
+  out.append(buf, static_cast<std::size_t>(write_number(buf, buf + sizeof buf, v) - buf));
 }
 
 std::string quote_word(std::string_view word) {

@@ -38,6 +38,9 @@ std::string quote_word(std::string_view word);
 
 /// Shortest text that reads back as the same double (v rounded to double; −0 printed as 0).
 std::string number(Real v);
+/// The same written at `first` (at most kNumberChars bytes); returns the end.
+constexpr std::size_t kNumberChars = 32;
+char* write_number(char* first, char* last, Real v);
 /// The same, appended to `out`.
 void append_number(std::string& out, Real v);
 
