@@ -22,7 +22,9 @@ enum class Mode { text, delimited, json };
 /// optional flag column (the gimbal lock), the text-mode comment that says the same, and the
 /// JSON object (filled only in JSON mode).
 struct Record {
-  std::array<Real, 16> values{};
+  /// Rounded to double as they are computed: the output is double's shortest text anyway, and
+  /// doubles avoid the x87 80-bit stores and loads of long double in the stream's hot path.
+  std::array<double, 16> values{};
   std::size_t count = 0;
   std::optional<bool> flag;
   std::string comment;
@@ -34,7 +36,7 @@ struct Record {
     comment.clear();
     if (!json.is_null()) json = nullptr;  // only JSON mode fills it
   }
-  void push(Real v) { values[count++] = v; }
+  void push(Real v) { values[count++] = static_cast<double>(v); }
 };
 
 /// Appends the record's fields joined by `delimiter` (text mode: spaces, then "  # comment").

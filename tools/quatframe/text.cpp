@@ -101,15 +101,14 @@ bool is_blank_or_comment(std::string_view line) {
   return true;
 }
 
-char* write_number(char* first, char* last, Real v) {
-  double d = static_cast<double>(v);
-  if (d == 0) d = 0;  // no "-0"
-  return std::to_chars(first, last, d).ptr;
+char* write_number(char* first, char* last, double v) {
+  if (v == 0) v = 0;  // no "-0"
+  return std::to_chars(first, last, v).ptr;
 }
 
 void append_number(std::string& out, Real v) {
   char buf[kNumberChars] = {};
-  out.append(buf, static_cast<std::size_t>(write_number(buf, buf + sizeof buf, v) - buf));
+  out.append(buf, static_cast<std::size_t>(write_number(buf, buf + sizeof buf, static_cast<double>(v)) - buf));
 }
 
 std::string quote_word(std::string_view word) {

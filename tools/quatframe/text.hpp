@@ -40,7 +40,7 @@ std::string quote_word(std::string_view word);
 std::string number(Real v);
 /// The same written at `first` (at most kNumberChars bytes); returns the end.
 constexpr std::size_t kNumberChars = 32;
-char* write_number(char* first, char* last, Real v);
+char* write_number(char* first, char* last, double v);
 /// The same, appended to `out`.
 void append_number(std::string& out, Real v);
 
