@@ -182,6 +182,93 @@ TEST(Euler, GimbalLockOfAQuaternionComputedElsewhere) {
       quatframe::quaternion_from_euler(e.angles, EulerSequence::zyx(), EulerFrame::intrinsic), q, 8 * eps));
 }
 
+TEST(Euler, FromMatrixNearGimbalLockKeepsTheMatrixPrecision) {
+  // KDL's case: a matrix built from its products of sines and cosines keeps relative precision
+  // in the small entries near the lock (cos of the pitch is 1.6e-10 at f = 1 − 1e-10), and the
+  // angles come back from it to 1e-14. Through a quaternion (sums of entries) they do not:
+  // the old euler_from_matrix was 2.5e-8 off here.
+  for (double f : {0.999, 0.9999, 0.99999, 0.999999, 0.9999999, 0.99999999, 0.999999999, 0.9999999999}) {
+    for (double sign : {1.0, -1.0}) {
+      const V a(0.3, sign * f * pi / 2, 0.0);
+      const M m = reference_A_B(a, EulerSequence::zyx(), EulerFrame::intrinsic);
+      const auto e = quatframe::euler_from_matrix(m, EulerSequence::zyx(), EulerFrame::intrinsic);
+      EXPECT_NEAR(e.angles(0), a(0), 1e-14) << "f " << f << " sign " << sign;
+      EXPECT_NEAR(e.angles(1), a(1), 1e-14) << "f " << f << " sign " << sign;
+      EXPECT_NEAR(e.angles(2), a(2), 1e-14) << "f " << f << " sign " << sign;
+      EXPECT_FALSE(e.third_zeroed);
+      EXPECT_NEAR(e.lock_distance, (1 - f) * pi / 2, 1e-15);
+    }
+  }
+  // Every sequence and frame, both locks, distances 1e-3 … 1e-10.
+  for (const Case& c : all_cases()) {
+    const auto seq = EulerSequence::parse(c.name);
+    const std::vector<double> locks =
+        seq.is_proper() ? std::vector<double>{0.0, pi} : std::vector<double>{-pi / 2, pi / 2};
+    for (double lock : locks) {
+      for (double delta : {1e-3, 1e-5, 3e-7, 3e-8, 1e-9, 1e-10}) {
+        const double middle = lock > 0 ? lock - delta : lock + delta;
+        const V a(0.3, middle, -2.1);
+        const M m = reference_A_B(a, seq, c.frame);
+        const auto e = quatframe::euler_from_matrix(m, seq, c.frame);
+        for (int i = 0; i < 3; ++i) {
+          EXPECT_NEAR(e.angles(i), a(i), 1e-14) << label(c) << " lock " << lock << " delta " << delta << " angle " << i;
+        }
+        EXPECT_EQ(e.gimbal_lock, delta < 1e-7) << label(c) << " delta " << delta;
+        EXPECT_NEAR(e.lock_distance, delta, 1e-15 + 1e-15 * delta) << label(c) << " delta " << delta;
+      }
+    }
+  }
+}
+
+TEST(Euler, FromMatrixAtTheLockZeroesTheThirdAngle) {
+  // The same rule as from a quaternion: at the lock to rounding the third angle is 0 and the
+  // first carries the whole turn; the angles rebuild the matrix.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-pi, pi);
+  for (const Case& c : all_cases()) {
+    const auto seq = EulerSequence::parse(c.name);
+    const std::vector<double> locks =
+        seq.is_proper() ? std::vector<double>{0.0, pi} : std::vector<double>{-pi / 2, pi / 2};
+    for (double middle : locks) {
+      for (int i = 0; i < 50; ++i) {
+        const V a(u(rng), middle, u(rng));
+        const M ref = reference_A_B(a, seq, c.frame);
+        const auto e = quatframe::euler_from_matrix(ref, seq, c.frame);
+        EXPECT_TRUE(e.gimbal_lock) << label(c);
+        EXPECT_TRUE(e.third_zeroed) << label(c);
+        EXPECT_EQ(e.angles(2), 0.0) << label(c);
+        EXPECT_EQ(e.angles(1), middle) << label(c);
+        EXPECT_GT(e.angles(0), -pi);
+        EXPECT_LE(e.angles(0), pi);
+        EXPECT_TRUE(qf_test::near_mat(reference_A_B(e.angles, seq, c.frame), ref, 16 * eps)) << label(c);
+      }
+    }
+  }
+}
+
+TEST(Euler, FromMatrixAgreesWithTheQuaternionRouteAwayFromTheLock) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-pi, pi);
+  for (const Case& c : all_cases()) {
+    const auto seq = EulerSequence::parse(c.name);
+    for (int i = 0; i < 200; ++i) {
+      const Q q = quatframe::random_rotation<double>(rng);
+      const M m = quatframe::matrix_from_quaternion(q);
+      const auto from_m = quatframe::euler_from_matrix(m, seq, c.frame);
+      const auto from_q = quatframe::euler_from_quaternion(q, seq, c.frame);
+      if (from_q.lock_distance < 1e-4) continue;  // the angles are ill-conditioned there
+      for (int k = 0; k < 3; ++k) {
+        double d = std::remainder(from_m.angles(k) - from_q.angles(k), 2 * pi);
+        EXPECT_LT(std::abs(d), 1e-13) << label(c) << " angle " << k;
+      }
+      EXPECT_TRUE(qf_test::near_mat(reference_A_B(from_m.angles, seq, c.frame), m, 16 * eps)) << label(c);
+      EXPECT_NEAR(from_m.lock_distance, from_q.lock_distance, 1e-14) << label(c);
+    }
+  }
+  EXPECT_THROW((void)quatframe::euler_from_matrix(M(2 * M::Identity()), EulerSequence::zyx(), EulerFrame::intrinsic),
+               quatframe::Error);
+}
+
 TEST(Euler, SeedSequenceAndExtrinsicEquivalence) {
   // Intrinsic zyx (r, β, α) is extrinsic xyz (α, β, r).
   const V a(0.4, -1.1, 2.5);

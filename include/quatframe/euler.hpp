@@ -306,12 +306,87 @@ EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence s
   return {out, sequence, frame, r.lock, r.distance, r.snapped};
 }
 
-/// The Euler angles of ^A_B M: validates m (check_rotation_matrix, throws what it throws),
-/// then euler_from_quaternion(quaternion_from_matrix(m)).
+namespace detail {
+/// Euler angles read from the entries of ^A_B M (not validated; `m` should be orthonormal).
+/// With R = mᵀ the active matrix ^B_A M = R_k(e2) · R_j(e1) · R_i(e0) (the plan's extrinsic
+/// form), each angle is the atan2 of two entries that are single products of sines and cosines
+/// (Shoemake, "Euler angle conversion", Graphics Gems IV, 1994, the parity written out). Near a
+/// lock those entries are small and keep their relative precision, so the angles keep the
+/// precision the matrix holds; the sums of entries a quaternion is made of do not.
+template <typename T>
+LockReport<T> euler_from_matrix_entries(const Matrix3<T>& m, const EulerPlan& plan, const T& lock_tolerance,
+                                        T* angles) {
+  using std::abs;
+  using std::atan2;
+  using std::hypot;
+  const auto R = [&m](int row, int col) -> const T& { return m(col, row); };  // R = mᵀ
+  const int i = plan.i, j = plan.j, k = plan.k;  // proper: k is the third axis, not i
+  const T s = T(plan.sign);
+  const T snap = T(2) * gimbal_snap_tolerance<T>();  // the lock to rounding: 4ε on sin(distance)
+  T e0, e1, e2, distance;
+  bool snapped;
+  if (plan.proper) {
+    // R = R_i(e2) R_j(e1) R_i(e0): R_ii = cos e1, (R_ij, s·R_ik) = sin e1 (sin e0, cos e0),
+    // (R_ji, −s·R_ki) = sin e1 (sin e2, cos e2).
+    const T sin_middle = hypot(R(i, j), R(i, k));
+    e1 = atan2(sin_middle, R(i, i));
+    distance = atan2(sin_middle, abs(R(i, i)));
+    snapped = sin_middle <= snap;
+    if (snapped) {
+      // R = R_j(e1) R_i(e0) (intrinsic callers: R_i(e2) R_j(e1)); row or column j holds the turn.
+      if (plan.extrinsic) {
+        e0 = atan2(-s * R(j, k), R(j, j)), e2 = T(0);
+      } else {
+        e0 = T(0), e2 = atan2(s * R(k, j), R(j, j));
+      }
+    } else {
+      e0 = atan2(R(i, j), s * R(i, k));
+      e2 = atan2(R(j, i), -s * R(k, i));
+    }
+  } else {
+    // R = R_k(e2) R_j(e1) R_i(e0): −s·R_ki = sin e1, (s·R_kj, R_kk) = cos e1 (sin e0, cos e0),
+    // (s·R_ji, R_ii) = cos e1 (sin e2, cos e2).
+    const T cos_middle = hypot(R(i, i), R(j, i));
+    e1 = atan2(-s * R(k, i), cos_middle);
+    distance = atan2(cos_middle, abs(R(k, i)));
+    snapped = cos_middle <= snap;
+    if (snapped) {
+      if (plan.extrinsic) {
+        e0 = atan2(-s * R(j, k), R(j, j)), e2 = T(0);
+      } else {
+        e0 = T(0), e2 = atan2(-s * R(i, j), R(j, j));
+      }
+    } else {
+      e0 = atan2(s * R(k, j), R(k, k));
+      e2 = atan2(s * R(j, i), R(i, i));
+    }
+  }
+  if (snapped) {
+    const T pi = constant<T>(3.141592653589793238462643383279502884L);
+    // The middle angle exactly at its singular value, as from a quaternion.
+    e1 = plan.proper ? (R(i, i) > T(0) ? T(0) : pi) : (-s * R(k, i) > T(0) ? pi / T(2) : -pi / T(2));
+  }
+  angles[0] = wrap_pi(plan.extrinsic ? e0 : e2);
+  angles[1] = e1;
+  angles[2] = wrap_pi(plan.extrinsic ? e2 : e0);
+  return {snapped || distance <= lock_tolerance, snapped, distance};
+}
+}  // namespace detail
+
+/// The Euler angles of ^A_B M: validates m (check_rotation_matrix, throws what it throws), then
+/// reads the angles from the matrix entries directly (detail::euler_from_matrix_entries), which
+/// near a gimbal lock keeps the precision the matrix holds (KDL's cases: 1e-14 at 1.6e-10 rad from
+/// the lock, where a detour through a quaternion loses 2.5e-8). Ranges, the lock report and the
+/// third angle zeroed at the lock itself: as euler_from_quaternion.
 template <typename T>
 EulerAngles<T> euler_from_matrix(const Matrix3<T>& m, EulerSequence sequence, EulerFrame frame,
-                                 const T& tol = default_tolerance<T>()) {
-  return euler_from_quaternion(quaternion_from_matrix(m, tol), sequence, frame);
+                                 const T& tol = default_tolerance<T>(),
+                                 const T& lock_tolerance = gimbal_lock_tolerance<T>()) {
+  check_rotation_matrix(m, tol);
+  Vector3<T> out;
+  const detail::LockReport<T> r =
+      detail::euler_from_matrix_entries(m, detail::EulerPlan(sequence, frame), lock_tolerance, out.data());
+  return {out, sequence, frame, r.lock, r.distance, r.snapped};
 }
 
 /// ^A_B M from Euler angles, the matrix form of quaternion_from_euler.

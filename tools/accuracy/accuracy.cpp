@@ -62,6 +62,22 @@ double angle_error(double got, LD ref) {  // modulo 2π
   return static_cast<double>(std::abs(d)) / kEps;
 }
 
+/// ^A_B M of Euler angles in long double, as products of elementary matrices (as KDL and a user's
+/// own code build one): its small entries near a lock keep their relative precision.
+Eigen::Matrix<LD, 3, 3> elementary_product_A_B(const Vl& a, EulerSequence s, EulerFrame f) {
+  const auto elementary = [](int axis, LD t) {
+    const LD c = std::cos(t), sn = std::sin(t);
+    Eigen::Matrix<LD, 3, 3> m;
+    if (axis == 0) m << 1, 0, 0, 0, c, -sn, 0, sn, c;
+    if (axis == 1) m << c, 0, sn, 0, 1, 0, -sn, 0, c;
+    if (axis == 2) m << c, -sn, 0, sn, c, 0, 0, 0, 1;
+    return m;
+  };
+  const auto r1 = elementary(s.axis(0), a(0)), r2 = elementary(s.axis(1), a(1)), r3 = elementary(s.axis(2), a(2));
+  const Eigen::Matrix<LD, 3, 3> B_A = f == EulerFrame::intrinsic ? (r1 * r2 * r3).eval() : (r3 * r2 * r1).eval();
+  return B_A.transpose();
+}
+
 struct Case {
   std::string name;
   std::string unit;  // "abs" or "rel" or "rebuild"
@@ -203,6 +219,31 @@ std::vector<Case> cases() {
                  return worst;
                },
                "eight conversions per sample, the worst of them"});
+  // Matrix → Euler: the input is the long double elementary product rounded to double, the
+  // reference the exact angles it was made of (long double).
+  const auto matrix_euler_case = [](bool near_lock) {
+    const EulerSequence seq = EulerSequence::parse(kSequences[static_cast<std::size_t>(uniform(0, 12))]);
+    const EulerFrame f = uniform(0, 1) < 0.5 ? EulerFrame::intrinsic : EulerFrame::extrinsic;
+    double middle = seq.is_proper() ? uniform(0, kPi) : uniform(-kPi / 2, kPi / 2);
+    if (near_lock) {
+      const double lock =
+          seq.is_proper() ? (uniform(0, 1) < 0.5 ? 0.0 : kPi) : (uniform(0, 1) < 0.5 ? -kPi / 2 : kPi / 2);
+      const double delta = log_uniform(1e-12, 1e-3);
+      middle = lock > 0 ? lock - delta : lock + delta;
+    }
+    const Vd a(uniform(-kPi, kPi), middle, uniform(-kPi, kPi));
+    const Matrix3<double> m = elementary_product_A_B(a.cast<LD>(), seq, f).cast<double>();
+    const auto e = euler_from_matrix(m, seq, f);
+    if (e.third_zeroed) return 1e9;
+    double worst = 0;
+    for (int i = 0; i < 3; ++i) worst = std::max(worst, angle_error(e.angles(i), static_cast<LD>(a(i))));
+    return worst;
+  };
+  c.push_back({"matrix → Euler (all 24 flavours), random", "abs", 8, [=] { return matrix_euler_case(false); },
+               "the matrix: exact elementary product rounded to double; reference: its angles"});
+  c.push_back({"matrix → Euler (all 24 flavours), near gimbal lock (δ in [1e-12, 1e-3])", "abs", 8,
+               [=] { return matrix_euler_case(true); },
+               "read from the entries: the angles themselves, to the matrix's precision (KDL's cases)"});
   c.push_back({"Euler → quaternion (all 24 flavours)", "abs", 4,
                [] {
                  const EulerSequence seq = EulerSequence::parse(kSequences[static_cast<std::size_t>(uniform(0, 12))]);
@@ -244,12 +285,12 @@ std::vector<Case> cases() {
                  return abs_error(r.quaternion().wxyz(), wide(q).normalized().wxyz());
                },
                ""});
-  c.push_back({"quaternion log (unit)", "abs", 4,
+  c.push_back({"quaternion log (unit)", "abs", 8,
                [] {
                  const Qd q = random_unit();
                  return abs_error(log(q).wxyz(), log(wide(q)).wxyz());
                },
-               ""});
+               "its vector part is up to π/2 long (ulp 2 ε there): the bound of the angle outputs"});
   c.push_back({"geodesic distance, tiny (1e-12 to 1e-6 rad)", "abs", 4,
                [] {
                  const Qd a = random_unit();
@@ -319,8 +360,10 @@ int main(int argc, char** argv) {
         "  rebuild the input rotation: the geodesic distance, in ε radians.\n\n"
         "The test `accuracy.check` runs it with fewer samples and fails when any case exceeds its bound.\n\n%s\n"
         "## What cannot be better, and why\n\n"
-        "- Euler angles near a gimbal lock: see *rebuild* above; no method can return well-conditioned angles\n"
-        "  there, so quatframe guarantees the rotation instead.\n"
+        "- Euler angles of a quaternion near a gimbal lock: see *rebuild* above; the quaternion's own rounding\n"
+        "  moves the first and third angle by about ε/δ, so no method can return them better, and quatframe\n"
+        "  guarantees the rotation instead. From a matrix the angles are read from its entries, which keep\n"
+        "  their relative precision near the lock: the angles themselves are measured (abs) there.\n"
         "- Tait–Bryan middle angle near 0: the direct method computes it as 2·atan2(·) − π/2, so its error is\n"
         "  absolute (a few ε rad), not relative: a middle angle of 1e-20 rad comes back as 0 ± 1e-16.\n"
         "- A matrix just inside the orthonormality tolerance: its quaternion is Shepperd's of the given matrix,\n"
