@@ -111,14 +111,19 @@ TEST(Euler, GimbalLockEverySequenceBothSingularities) {
       for (int i = 0; i < 50; ++i) {
         const V a(u(rng), middle, u(rng));
         const M ref = reference_A_B(a, seq, c.frame);
-        const auto e =
+        // The same rule from a quaternion and from a matrix (read from its entries).
+        const auto from_q =
             quatframe::euler_from_quaternion(quatframe::quaternion_from_euler(a, seq, c.frame), seq, c.frame);
-        EXPECT_TRUE(e.gimbal_lock) << label(c) << " middle " << middle;
-        EXPECT_EQ(e.angles(2), 0.0) << label(c);
-        EXPECT_EQ(e.angles(1), middle) << label(c);
-        EXPECT_GT(e.angles(0), -pi);
-        EXPECT_LE(e.angles(0), pi);
-        EXPECT_TRUE(qf_test::near_mat(reference_A_B(e.angles, seq, c.frame), ref, 16 * eps)) << label(c);
+        const auto from_m = quatframe::euler_from_matrix(ref, seq, c.frame);
+        for (const auto& e : {from_q, from_m}) {
+          EXPECT_TRUE(e.gimbal_lock) << label(c) << " middle " << middle;
+          EXPECT_TRUE(e.third_zeroed) << label(c) << " middle " << middle;
+          EXPECT_EQ(e.angles(2), 0.0) << label(c);
+          EXPECT_EQ(e.angles(1), middle) << label(c);
+          EXPECT_GT(e.angles(0), -pi);
+          EXPECT_LE(e.angles(0), pi);
+          EXPECT_TRUE(qf_test::near_mat(reference_A_B(e.angles, seq, c.frame), ref, 16 * eps)) << label(c);
+        }
       }
     }
   }
@@ -215,32 +220,6 @@ TEST(Euler, FromMatrixNearGimbalLockKeepsTheMatrixPrecision) {
         }
         EXPECT_EQ(e.gimbal_lock, delta < 1e-7) << label(c) << " delta " << delta;
         EXPECT_NEAR(e.lock_distance, delta, 1e-15 + 1e-15 * delta) << label(c) << " delta " << delta;
-      }
-    }
-  }
-}
-
-TEST(Euler, FromMatrixAtTheLockZeroesTheThirdAngle) {
-  // The same rule as from a quaternion: at the lock to rounding the third angle is 0 and the
-  // first carries the whole turn; the angles rebuild the matrix.
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-pi, pi);
-  for (const Case& c : all_cases()) {
-    const auto seq = EulerSequence::parse(c.name);
-    const std::vector<double> locks =
-        seq.is_proper() ? std::vector<double>{0.0, pi} : std::vector<double>{-pi / 2, pi / 2};
-    for (double middle : locks) {
-      for (int i = 0; i < 50; ++i) {
-        const V a(u(rng), middle, u(rng));
-        const M ref = reference_A_B(a, seq, c.frame);
-        const auto e = quatframe::euler_from_matrix(ref, seq, c.frame);
-        EXPECT_TRUE(e.gimbal_lock) << label(c);
-        EXPECT_TRUE(e.third_zeroed) << label(c);
-        EXPECT_EQ(e.angles(2), 0.0) << label(c);
-        EXPECT_EQ(e.angles(1), middle) << label(c);
-        EXPECT_GT(e.angles(0), -pi);
-        EXPECT_LE(e.angles(0), pi);
-        EXPECT_TRUE(qf_test::near_mat(reference_A_B(e.angles, seq, c.frame), ref, 16 * eps)) << label(c);
       }
     }
   }
