@@ -53,39 +53,81 @@ if(QUATFRAME_HOST_HAS_AVX512)
   quatframe_simd_tests(avx512 "-mavx512f;-mavx2;-mfma")
 endif()
 
-# Compile-only checks: programs that must compile, and programs that must NOT (with the reason).
+# Compile-only checks: programs that must compile (the controls: every warning an error), and
+# programs that must NOT, each matched on its quatframe message (every error line must be it:
+# check_compile.cmake), by the build's compiler and by clang when it is installed (scripts/setup
+# installs it). Eigen is a system include, as CMake gives it to a consumer; quatframe is not.
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-set(_static_flags -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include -I${_eigen_inc})
+set(_static_flags -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include -isystem ${_eigen_inc}
+    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror)
+set(_static_compilers gcc ${CMAKE_CXX_COMPILER})
+find_program(QUATFRAME_CLANGXX NAMES clang++ clang++-14)
+if(QUATFRAME_CLANGXX)
+  list(APPEND _static_compilers clang ${QUATFRAME_CLANGXX})
+endif()
 function(quatframe_static_test name source)
-  cmake_parse_arguments(ARG "" "EXPECT_ERROR" "DEFINES" ${ARGN})
-  add_test(NAME static.${name}
-    COMMAND ${CMAKE_COMMAND}
-      -DCOMPILER=${CMAKE_CXX_COMPILER}
-      "-DFLAGS=${_static_flags}"
-      "-DDEFINES=${ARG_DEFINES}"
-      -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/static/${source}
-      "-DEXPECT_ERROR=${ARG_EXPECT_ERROR}"
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/static/check_compile.cmake)
-  set_tests_properties(static.${name} PROPERTIES LABELS static)
+  cmake_parse_arguments(ARG "WILL_FAIL" "EXPECT_ERROR" "DEFINES" ${ARGN})
+  set(compilers ${_static_compilers})
+  while(compilers)
+    list(POP_FRONT compilers tag compiler)
+    add_test(NAME static.${tag}.${name}
+      COMMAND ${CMAKE_COMMAND}
+        -DCOMPILER=${compiler}
+        "-DFLAGS=${_static_flags}"
+        "-DDEFINES=${ARG_DEFINES}"
+        -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/static/${source}
+        "-DEXPECT_ERROR=${ARG_EXPECT_ERROR}"
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/static/check_compile.cmake)
+    set_tests_properties(static.${tag}.${name} PROPERTIES LABELS static)
+    if(ARG_WILL_FAIL)
+      set_tests_properties(static.${tag}.${name} PROPERTIES WILL_FAIL TRUE)
+    endif()
+  endwhile()
 endfunction()
+set(_chain "quatframe: frames do not chain")
+set(_other "quatframe: the frames differ")
+set(_swapped "quatframe: the frames are the other way round")
+set(_scalar "quatframe: the scalar types differ")
 quatframe_static_test(frames_chain_compiles frame_chain.cpp)
-quatframe_static_test(mismatched_product_fails frame_chain.cpp
-  DEFINES QUATFRAME_MISMATCHED_PRODUCT EXPECT_ERROR "frames do not chain")
+quatframe_static_test(mismatched_product_fails frame_chain.cpp DEFINES QUATFRAME_MISMATCHED_PRODUCT EXPECT_ERROR ${_chain})
 quatframe_static_test(mismatched_assignment_fails frame_chain.cpp
-  DEFINES QUATFRAME_MISMATCHED_ASSIGNMENT EXPECT_ERROR "FrameRotation<.*C.*A")
+  DEFINES QUATFRAME_MISMATCHED_ASSIGNMENT EXPECT_ERROR ${_swapped})
 quatframe_static_test(inverse_is_not_same_type_fails frame_chain.cpp
-  DEFINES QUATFRAME_INVERSE_AS_SAME_TYPE EXPECT_ERROR "conversion from|cannot convert|no viable conversion")
+  DEFINES QUATFRAME_INVERSE_AS_SAME_TYPE EXPECT_ERROR ${_swapped})
+quatframe_static_test(other_frames_fail frame_chain.cpp DEFINES QUATFRAME_OTHER_FRAMES EXPECT_ERROR ${_other})
+quatframe_static_test(rotation_narrowing_fails frame_chain.cpp DEFINES QUATFRAME_SCALAR_NARROWING EXPECT_ERROR ${_scalar})
+quatframe_static_test(rotation_times_vector4_fails frame_chain.cpp
+  DEFINES QUATFRAME_VECTOR4 EXPECT_ERROR "quatframe: a FrameRotation carries 3-vectors")
+quatframe_static_test(vector_narrowing_fails frame_chain.cpp
+  DEFINES QUATFRAME_VECTOR_NARROWING EXPECT_ERROR "quatframe: the vector's scalar type is not the rotation's")
+# The checker's own tests: an unrelated error does not pass for a quatframe one, alone or beside it.
+quatframe_static_test(checker_refuses_an_unrelated_error frame_chain.cpp WILL_FAIL
+  DEFINES QUATFRAME_UNRELATED_ERROR EXPECT_ERROR ${_swapped})
+quatframe_static_test(checker_refuses_a_second_error frame_chain.cpp WILL_FAIL
+  DEFINES QUATFRAME_MISMATCHED_ASSIGNMENT QUATFRAME_UNRELATED_ERROR EXPECT_ERROR ${_swapped})
 quatframe_static_test(transforms_compile transform_types.cpp)
 quatframe_static_test(point_plus_point_fails transform_types.cpp
-  DEFINES QUATFRAME_POINT_PLUS_POINT EXPECT_ERROR "no match for .*operator\\+.*Point.*Point")
+  DEFINES QUATFRAME_POINT_PLUS_POINT EXPECT_ERROR "quatframe: two points do not add")
 quatframe_static_test(transform_of_bare_vector_fails transform_types.cpp
   DEFINES QUATFRAME_TRANSFORM_RAW_VECTOR EXPECT_ERROR "wrap it in Point<From> or Direction<From>")
 quatframe_static_test(point_in_wrong_frame_fails transform_types.cpp
-  DEFINES QUATFRAME_POINT_WRONG_FRAME EXPECT_ERROR "the point is not in the transform's From frame")
+  DEFINES QUATFRAME_POINT_WRONG_FRAME EXPECT_ERROR "quatframe: the vector is not in the transform's From frame")
 quatframe_static_test(mismatched_transforms_fail transform_types.cpp
-  DEFINES QUATFRAME_TRANSFORM_MISMATCH EXPECT_ERROR "frames do not chain")
+  DEFINES QUATFRAME_TRANSFORM_MISMATCH EXPECT_ERROR ${_chain})
+quatframe_static_test(swapped_transform_fails transform_types.cpp
+  DEFINES QUATFRAME_TRANSFORM_SWAPPED EXPECT_ERROR ${_swapped})
 quatframe_static_test(point_as_direction_fails transform_types.cpp
-  DEFINES QUATFRAME_POINT_BECOMES_DIRECTION EXPECT_ERROR "conversion from .*Point.* to non-scalar type .*Direction")
+  DEFINES QUATFRAME_POINT_BECOMES_DIRECTION EXPECT_ERROR "quatframe: a Point is not a Direction")
+quatframe_static_test(vector_in_other_frame_fails transform_types.cpp
+  DEFINES QUATFRAME_VECTOR_OTHER_FRAME EXPECT_ERROR "quatframe: the vector is in another frame")
+quatframe_static_test(mixed_frames_fail transform_types.cpp
+  DEFINES QUATFRAME_MIXED_FRAMES EXPECT_ERROR "quatframe: the two vectors are in different frames")
+quatframe_static_test(point_scaled_fails transform_types.cpp
+  DEFINES QUATFRAME_POINT_SCALED EXPECT_ERROR "quatframe: a point does not scale")
+quatframe_static_test(point_norm_fails transform_types.cpp
+  DEFINES QUATFRAME_POINT_NORM EXPECT_ERROR "quatframe: a point has no length")
+quatframe_static_test(point_dot_fails transform_types.cpp
+  DEFINES QUATFRAME_POINT_DOT EXPECT_ERROR "quatframe: dot takes two directions")
 
 # The installed package, used by a consumer project as a user would.
 add_test(NAME install.consumer

@@ -35,6 +35,44 @@ TEST(Transform, PointsAreTranslatedDirectionsAreNot) {
   EXPECT_TRUE(qf_test::near_mat((Point<B>(1, 1, 1) + d).coords(), V(3, 1, 1), 0));
 }
 
+TEST(Transform, BuiltInTheWordsTurnedAndMoved) {
+  // "B is A turned 90° about z and moved to (1, 0, 0)": the FrameTransform<B, A> of those words
+  // is the inverse of A_from_B, built by hand above.
+  const auto B_from_A = FrameTransform<B, A>::turned_and_moved(B_from_A_rotation, Point<A>(1, 0, 0));
+  EXPECT_TRUE(qf_test::near_mat(B_from_A.matrix(), A_from_B.inverse().matrix(), 4 * eps));
+  EXPECT_TRUE(qf_test::near_mat((B_from_A * Point<A>(1, 0, 0)).coords(), V(0, 0, 0), 4 * eps));  // B's origin
+  EXPECT_TRUE(qf_test::near_mat((B_from_A * Point<A>(1, 1, 0)).coords(), V(1, 0, 0), 4 * eps));  // on B's x
+  EXPECT_TRUE(qf_test::near_mat((B_from_A * Direction<A>(0, 1, 0)).coords(), V(1, 0, 0), 4 * eps));
+  // A chain in the same words: C is B turned 90° about B's x and moved to (0, 0, 5) of B.
+  const auto C_from_B =
+      FrameTransform<C, B>::turned_and_moved(FrameRotation<C, B>::from_axis_angle(V(1, 0, 0), pi / 2), Point<B>(0, 0, 5));
+  const FrameTransform<C, A> C_from_A = C_from_B * B_from_A;
+  // C's origin is B's (0, 0, 5), which is A's (1, 0, 5).
+  EXPECT_TRUE(qf_test::near_mat((C_from_A * Point<A>(1, 0, 5)).coords(), V(0, 0, 0), 8 * eps));
+}
+
+TEST(Transform, DirectionAlgebra) {
+  const Direction<A> a(1, 2, 2), b(0, 1, 0);
+  EXPECT_EQ(a.norm(), 3.0);
+  EXPECT_EQ(a.squared_norm(), 9.0);
+  EXPECT_TRUE(qf_test::near_mat(a.normalized().coords(), V(1, 2, 2) / 3, eps));
+  EXPECT_EQ((-a).coords(), V(-1, -2, -2));
+  EXPECT_EQ((2.0 * a).coords(), V(2, 4, 4));
+  EXPECT_EQ((a * 2.0).coords(), V(2, 4, 4));
+  EXPECT_EQ((a / 2.0).coords(), V(0.5, 1, 1));
+  EXPECT_EQ(quatframe::dot(a, b), 2.0);
+  EXPECT_EQ(quatframe::cross(Direction<A>(1, 0, 0), b).coords(), V(0, 0, 1));  // right-handed
+  EXPECT_EQ((Point<A>(1, 1, 1) - a).coords(), V(0, -1, -1));
+  EXPECT_EQ((a + Point<A>(1, 1, 1)).coords(), V(2, 3, 3));
+  EXPECT_EQ((a - b).coords(), V(1, 1, 2));
+  // A rotation keeps lengths, dots and crosses of directions (carried into B).
+  const Direction<B> a_B = B_from_A_rotation * a, b_B = B_from_A_rotation * b;
+  EXPECT_NEAR(quatframe::dot(a_B, b_B), 2.0, 4 * eps);
+  EXPECT_TRUE(qf_test::near_mat(quatframe::cross(a_B, b_B).coords(),
+                                (B_from_A_rotation * quatframe::cross(a, b)).coords(), 8 * eps));
+  EXPECT_EQ(a.cast<float>().coords(), quatframe::Vector3<float>(1, 2, 2));
+}
+
 TEST(Transform, InverseAndComposition) {
   const FrameTransform<B, A> B_from_A = A_from_B.inverse();
   EXPECT_TRUE(qf_test::near_mat((B_from_A * Point<A>(1, 1, 0)).coords(), V(1, 0, 0), 4 * eps));

@@ -13,6 +13,24 @@
 
 namespace quatframe {
 
+namespace detail {
+/// The messages for a FrameRotation or FrameTransform initialised from one of other frames or
+/// scalar type (a converting constructor that exists only to say why it refuses).
+template <typename To, typename From, typename T, typename OtherTo, typename OtherFrom, typename U>
+constexpr void refuse_other_frames() {
+  constexpr bool swapped = std::is_same_v<To, OtherFrom> && std::is_same_v<From, OtherTo> && !std::is_same_v<To, From>;
+  constexpr bool same_frames = std::is_same_v<To, OtherTo> && std::is_same_v<From, OtherFrom>;
+  static_assert(!swapped,
+                "quatframe: the frames are the other way round: the value goes From -> To in reverse (it is the "
+                "inverse of what the type says); write .inverse() if that is what you mean");
+  static_assert(swapped || same_frames,
+                "quatframe: the frames differ: a rotation or transform of <To, From> cannot hold one of other "
+                "frames; compose or invert until the frames are the ones named");
+  static_assert(!same_frames || std::is_same_v<T, U>,
+                "quatframe: the scalar types differ: use .cast<U>(), quatframe does not narrow or widen silently");
+}
+}  // namespace detail
+
 /// The rotation of frame `To` relative to frame `From`: the seed's ^From_To q. It carries
 /// coordinates from `From` to `To` (^To v = q ⊗ (0, ^From v) ⊗ q*, ^To v = ^From_To M · ^From v).
 /// Any type is a frame tag (`struct Body {};`). Frames chain right to left, as the seed writes
@@ -30,6 +48,12 @@ class FrameRotation {
 
   /// The identity: To and From coincide.
   FrameRotation() = default;
+  /// Refused: a rotation of other frames or scalar type (the message says which).
+  template <typename OtherTo, typename OtherFrom, typename U,
+            typename = std::enable_if_t<!std::is_same_v<FrameRotation<OtherTo, OtherFrom, U>, FrameRotation>>>
+  FrameRotation(const FrameRotation<OtherTo, OtherFrom, U>&) {  // NOLINT(google-explicit-constructor): refuses
+    detail::refuse_other_frames<To, From, T, OtherTo, OtherFrom, U>();
+  }
   static FrameRotation identity() { return FrameRotation(); }
 
   /// From ^From_To q (scalar first). Throws per check_unit_quaternion (NaN/Inf, zero, norm
@@ -107,8 +131,18 @@ class FrameRotation {
 
   /// ^To v from ^From v: carries a vector's coordinates from From to To.
   template <typename Derived>
-  Vector3<T> operator*(const Eigen::MatrixBase<Derived>& v_in_From) const {
-    return transform(q_, v_in_From);
+  [[nodiscard]] Vector3<T> operator*(const Eigen::MatrixBase<Derived>& v_in_From) const {
+    static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 1,
+                  "quatframe: a FrameRotation carries 3-vectors: this vector is not 3 x 1 (take .head<3>() of a "
+                  "homogeneous one, or use a FrameTransform)");
+    static_assert(std::is_same_v<typename Derived::Scalar, T>,
+                  "quatframe: the vector's scalar type is not the rotation's: use rotation.cast<U>() or "
+                  "v.cast<T>(), quatframe does not narrow or widen silently");
+    if constexpr (Derived::RowsAtCompileTime == 3 && std::is_same_v<typename Derived::Scalar, T>) {
+      return transform(q_, v_in_From);
+    } else {
+      return Vector3<T>::Zero();  // not reached: refused above (and no second error after the first)
+    }
   }
 
   /// The same rotation in another scalar type.

@@ -1,22 +1,41 @@
-# Compiles SOURCE with FLAGS and DEFINES. Without EXPECT_ERROR it must compile; with it, it must
-# fail AND the compiler's output must match the EXPECT_ERROR regex, so that a program failing
-# for an unrelated reason (a typo, a missing header) does not pass as a negative test.
+# Compiles SOURCE with COMPILER, FLAGS and DEFINES, caret echo off (so that no echoed source line
+# can match). Without EXPECT_ERROR it must compile (the control: the same file without the bad
+# line). With it, it must fail, the output must match the EXPECT_ERROR regex, and every "error:"
+# line must match it: a file failing for an unrelated reason (a typo, a missing header, a second
+# mistake) does not pass as a negative test.
 set(defs)
 foreach(d IN LISTS DEFINES)
   list(APPEND defs -D${d})
 endforeach()
-execute_process(COMMAND ${COMPILER} ${FLAGS} ${defs} ${SOURCE}
+if(COMPILER MATCHES "clang")
+  set(no_caret -fno-caret-diagnostics)
+else()
+  set(no_caret -fno-diagnostics-show-caret)
+endif()
+execute_process(COMMAND ${COMPILER} ${FLAGS} ${no_caret} ${defs} ${SOURCE}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(EXPECT_ERROR STREQUAL "")
   if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "expected ${SOURCE} to compile, it did not:\n${err}")
+    message(FATAL_ERROR "expected ${SOURCE} to compile with ${COMPILER}, it did not:\n${err}")
   endif()
+  message(STATUS "compiled with ${COMPILER}, no warning")
 else()
   if(rc EQUAL 0)
-    message(FATAL_ERROR "expected ${SOURCE} with ${DEFINES} NOT to compile, but it compiled")
+    message(FATAL_ERROR "expected ${SOURCE} with ${DEFINES} NOT to compile with ${COMPILER}, but it compiled")
   endif()
-  if(NOT "${out}${err}" MATCHES "${EXPECT_ERROR}")
-    message(FATAL_ERROR "${SOURCE} with ${DEFINES} failed, but not with '${EXPECT_ERROR}':\n${err}")
+  string(REPLACE "\n" ";" lines "${out}${err}")
+  set(matched 0)
+  foreach(line IN LISTS lines)
+    if(line MATCHES "error:")
+      if(NOT line MATCHES "${EXPECT_ERROR}")
+        message(FATAL_ERROR "${SOURCE} with ${DEFINES} (${COMPILER}) has an error that is not '${EXPECT_ERROR}':\n"
+                            "${line}\n\nwhole output:\n${err}")
+      endif()
+      math(EXPR matched "${matched} + 1")
+    endif()
+  endforeach()
+  if(matched EQUAL 0)
+    message(FATAL_ERROR "${SOURCE} with ${DEFINES} (${COMPILER}) failed, but not with '${EXPECT_ERROR}':\n${err}")
   endif()
-  message(STATUS "failed to compile as expected: ${EXPECT_ERROR}")
+  message(STATUS "failed to compile as expected (${COMPILER}, ${matched} error line(s)): ${EXPECT_ERROR}")
 endif()
