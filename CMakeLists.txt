@@ -15,18 +15,36 @@ target_include_directories(quatframe INTERFACE
 target_link_libraries(quatframe INTERFACE Eigen3::Eigen)
 target_compile_features(quatframe INTERFACE cxx_std_17)
 
-# SLEEF (libsleef-dev): vectorised atan2 for quaternion → Euler angles (detail/atan2.hpp). Linked
-# by name, so the installed target needs nothing but the library on the default linker path.
-option(QUATFRAME_USE_SLEEF "Use SLEEF's vector atan2 (libsleef-dev) for quaternion -> Euler angles" ON)
-if(QUATFRAME_USE_SLEEF)
-  find_path(QUATFRAME_SLEEF_INCLUDE_DIR sleef.h)
-  find_library(QUATFRAME_SLEEF_LIBRARY sleef)
-  if(NOT QUATFRAME_SLEEF_INCLUDE_DIR OR NOT QUATFRAME_SLEEF_LIBRARY)
-    message(FATAL_ERROR "SLEEF not found: install libsleef-dev (scripts/setup does), or configure with "
-                        "-DQUATFRAME_USE_SLEEF=OFF to use std::atan2")
+# The batch component: the float and double batch kernels (include/quatframe/batch.hpp),
+# compiled once per instruction set under target attributes and dispatched at run time
+# (src/batch/). A static library, position-independent so that a shared library or a Python
+# module can take it in. SLEEF (libsleef-dev) gives its kernels their SIMD atan2; without it
+# (QUATFRAME_USE_SLEEF=OFF) they use libm's. Neither changes a public header.
+option(QUATFRAME_BUILD_BATCH "Build the compiled batch component (quatframe::batch)" ON)
+option(QUATFRAME_USE_SLEEF "Use SLEEF's vector atan2 (libsleef-dev) in the batch component" ON)
+if(QUATFRAME_BUILD_BATCH)
+  add_library(quatframe_batch STATIC src/batch/batch.cpp)
+  add_library(quatframe::batch ALIAS quatframe_batch)
+  set_target_properties(quatframe_batch PROPERTIES EXPORT_NAME batch POSITION_INDEPENDENT_CODE ON
+                                                   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_link_libraries(quatframe_batch PUBLIC quatframe)
+  # The kernels' loops are vectorised per target: -O3 unless the build is for debugging.
+  target_compile_options(quatframe_batch PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
+  if(QUATFRAME_USE_SLEEF)
+    find_path(QUATFRAME_SLEEF_INCLUDE_DIR sleef.h)
+    find_library(QUATFRAME_SLEEF_LIBRARY sleef)
+    if(NOT QUATFRAME_SLEEF_INCLUDE_DIR OR NOT QUATFRAME_SLEEF_LIBRARY)
+      message(FATAL_ERROR "SLEEF not found: install libsleef-dev (scripts/setup does), or configure with "
+                          "-DQUATFRAME_USE_SLEEF=OFF to use libm's atan2 in the batch kernels")
+    endif()
+    target_include_directories(quatframe_batch PRIVATE ${QUATFRAME_SLEEF_INCLUDE_DIR})
+    target_compile_definitions(quatframe_batch PRIVATE QUATFRAME_BATCH_SLEEF=1)
+    # By name, so that the installed target needs nothing but the library on the linker path.
+    target_link_libraries(quatframe_batch PRIVATE sleef)
+  else()
+    target_compile_definitions(quatframe_batch PRIVATE QUATFRAME_BATCH_SLEEF=0)
   endif()
-  target_compile_definitions(quatframe INTERFACE QUATFRAME_HAVE_SLEEF=1)
-  target_link_libraries(quatframe INTERFACE sleef)
+  list(APPEND QUATFRAME_INSTALL_TARGETS quatframe_batch)
 endif()
 
 # The frames-file loader (<quatframe/frames_file.hpp>) also needs toml++.
@@ -36,7 +54,7 @@ add_library(quatframe::frames_file ALIAS quatframe_frames_file)
 set_target_properties(quatframe_frames_file PROPERTIES EXPORT_NAME frames_file)
 target_link_libraries(quatframe_frames_file INTERFACE quatframe tomlplusplus::tomlplusplus)
 
-install(TARGETS quatframe quatframe_frames_file EXPORT quatframeTargets)
+install(TARGETS quatframe quatframe_frames_file ${QUATFRAME_INSTALL_TARGETS} EXPORT quatframeTargets)
 install(DIRECTORY include/quatframe DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(QUATFRAME_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/quatframe)
 install(EXPORT quatframeTargets NAMESPACE quatframe:: DESTINATION ${QUATFRAME_CMAKE_DIR})

@@ -3,7 +3,10 @@
 find_package(benchmark REQUIRED)
 find_package(glm QUIET)
 add_executable(quatframe_benchmarks bench.cpp)
-target_link_libraries(quatframe_benchmarks PRIVATE quatframe::quatframe benchmark::benchmark)
+target_link_libraries(quatframe_benchmarks PRIVATE quatframe::quatframe quatframe::batch benchmark::benchmark)
+# The old header-only batch kernels (legacy/batch_v0.hpp) used SLEEF through its own header.
+target_compile_definitions(quatframe_benchmarks PRIVATE QUATFRAME_HAVE_SLEEF=1)
+target_link_libraries(quatframe_benchmarks PRIVATE sleef)
 if(TARGET glm::glm)
   target_link_libraries(quatframe_benchmarks PRIVATE glm::glm)
 endif()

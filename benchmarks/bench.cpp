@@ -14,6 +14,8 @@
 #include <glm/ext/quaternion_exponential.hpp>
 #include <quatframe/quatframe.hpp>
 
+#include "legacy/batch_v0.hpp"
+
 namespace {
 
 constexpr int kPool = 256;
@@ -271,6 +273,29 @@ template <typename T> void batch_compose_eigen(benchmark::State& s) {
   s.SetItemsProcessed(s.iterations() * static_cast<std::int64_t>(n));
 }
 
+// The batch kernels as they were before the compiled component (header-only, SIMD chosen by
+// this binary's -march=native), beside the dispatched ones: the old-versus-new table.
+template <typename T> void batch_one_rotation_v0(benchmark::State& s) {
+  const std::size_t n = static_cast<std::size_t>(s.range(0)); Batch<T> b(n); const auto q = pool<T>().q[0];
+  for (auto _ : s) { quatframe::v0::transform_vectors(q, b.in.data(), b.out.data(), n); benchmark::ClobberMemory(); }
+  bytes<T>(s, n, 6);
+}
+template <typename T> void batch_per_vector_v0(benchmark::State& s) {
+  const std::size_t n = static_cast<std::size_t>(s.range(0)); Batch<T> b(n);
+  for (auto _ : s) { quatframe::v0::transform_vectors(b.q.data(), b.in.data(), b.out.data(), n); benchmark::ClobberMemory(); }
+  bytes<T>(s, n, 10);
+}
+template <typename T> void batch_euler_v0(benchmark::State& s) {
+  const std::size_t n = static_cast<std::size_t>(s.range(0)); Batch<T> b(n);
+  for (auto _ : s) { quatframe::v0::euler_from_quaternions(b.q.data(), b.out.data(), n, quatframe::EulerSequence::zyx(), quatframe::EulerFrame::intrinsic); benchmark::ClobberMemory(); }
+  s.SetItemsProcessed(s.iterations() * static_cast<std::int64_t>(n));
+}
+template <typename T> void batch_compose_v0(benchmark::State& s) {
+  const std::size_t n = static_cast<std::size_t>(s.range(0)); Batch<T> b(n); std::vector<T> r(b.q.rbegin(), b.q.rend()), out(4 * n);
+  for (auto _ : s) { quatframe::v0::compose_rotations(b.q.data(), r.data(), out.data(), n); benchmark::ClobberMemory(); }
+  s.SetItemsProcessed(s.iterations() * static_cast<std::int64_t>(n));
+}
+
 #define QF_OPS(op, ...) \
   BENCHMARK_TEMPLATE(op##_quatframe, double)->Name(#op "/quatframe/double"); \
   BENCHMARK_TEMPLATE(op##_quatframe, float)->Name(#op "/quatframe/float");
@@ -305,11 +330,19 @@ QF_BATCH(batch_per_vector_eigen, "batch_per_vector/eigen", double)
 QF_BATCH(batch_per_vector_eigen, "batch_per_vector/eigen", float)
 QF_BATCH(batch_per_vector_glm, "batch_per_vector/glm", double)
 QF_BATCH(batch_per_vector_glm, "batch_per_vector/glm", float)
+QF_BATCH(batch_one_rotation_v0, "batch_one_rotation/quatframe-v0", double)
+QF_BATCH(batch_one_rotation_v0, "batch_one_rotation/quatframe-v0", float)
+QF_BATCH(batch_per_vector_v0, "batch_per_vector/quatframe-v0", double)
+QF_BATCH(batch_per_vector_v0, "batch_per_vector/quatframe-v0", float)
 QF_BATCH(copy_one_rotation_bytes, "copy/memcpy", double)
 QF_BATCH(copy_one_rotation_bytes, "copy/memcpy", float)
 #define QF_BATCH_EULER(fn, name, T) BENCHMARK_TEMPLATE(fn, T)->Name(name "/" #T)->Arg(1000000)->Unit(benchmark::kMicrosecond);
 QF_BATCH_EULER(batch_euler_quatframe, "batch_euler_zyx/quatframe", double)
 QF_BATCH_EULER(batch_euler_quatframe, "batch_euler_zyx/quatframe", float)
+QF_BATCH_EULER(batch_euler_v0, "batch_euler_zyx/quatframe-v0", double)
+QF_BATCH_EULER(batch_euler_v0, "batch_euler_zyx/quatframe-v0", float)
+QF_BATCH_EULER(batch_compose_v0, "batch_compose/quatframe-v0", double)
+QF_BATCH_EULER(batch_compose_v0, "batch_compose/quatframe-v0", float)
 QF_BATCH_EULER(batch_euler_eigen, "batch_euler_zyx/eigen", double)
 QF_BATCH_EULER(batch_euler_eigen, "batch_euler_zyx/eigen", float)
 QF_BATCH_EULER(batch_compose_quatframe, "batch_compose/quatframe", double)
@@ -319,4 +352,12 @@ QF_BATCH_EULER(batch_compose_eigen, "batch_compose/eigen", float)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // Which kernels the dispatcher chose (QUATFRAME_BATCH_TARGET can force another): into the JSON.
+  benchmark::AddCustomContext("quatframe_batch_target", quatframe::batch_target_name(quatframe::batch_target()));
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -72,13 +72,24 @@ for (op, scalar, n) in sorted(batches):
     copy = batches.get(("copy", scalar, n), {}).get("memcpy")
     pct = f"{100 * q['bytes_per_second'] / copy['bytes_per_second']:.0f} %" if copy and "bytes_per_second" in q and op in ("batch_one_rotation", "batch_per_vector") else "—"
     gbs = f"{q['bytes_per_second'] / 1e9:.1f}" if "bytes_per_second" in q else "—"
-    peers = {k: v for k, v in libs.items() if k != "quatframe"}
+    peers = {k: v for k, v in libs.items() if not k.startswith("quatframe")}
     if peers:
         best = max(peers, key=lambda k: peers[k]["items_per_second"])
         ratio = q["items_per_second"] / peers[best]["items_per_second"]
         print(f"| {op} | {scalar} | {n:g} | {q['items_per_second'] / 1e6:.1f} | {gbs} | {pct} | {best} | {peers[best]['items_per_second'] / 1e6:.1f} | {ratio:.2f} |")
     else:
         print(f"| {op} | {scalar} | {n:g} | {q['items_per_second'] / 1e6:.1f} | {gbs} | {pct} | — | — | — |")
+print("\n## Batch kernels, old and new (same run)\n")
+print("quatframe-v0: the header-only kernels before the compiled batch component, their SIMD paths chosen by")
+print("this binary's `-march=native` (benchmarks/legacy/batch_v0.hpp). quatframe: the compiled component,")
+print(f"built without any -m flag, its kernels chosen at run time by the CPU (here: {ctx.get('quatframe_batch_target', '?')}).\n")
+print("| batch | scalar | N | new Mvec/s | old Mvec/s | new / old |")
+print("|---|---|---|---|---|---|")
+for (op, scalar, n) in sorted(batches):
+    libs = batches[(op, scalar, n)]
+    if "quatframe" in libs and "quatframe-v0" in libs:
+        new, old = libs["quatframe"]["items_per_second"], libs["quatframe-v0"]["items_per_second"]
+        print(f"| {op} | {scalar} | {n:g} | {new / 1e6:.1f} | {old / 1e6:.1f} | {new / old:.2f} |")
 print("\n## Copy bandwidth (memcpy of the one-rotation batch's bytes, read + write)\n")
 print("| scalar | N | GB/s |")
 print("|---|---|---|")

@@ -18,7 +18,7 @@ add_executable(quatframe_tests
   batch_test.cpp
   so3_test.cpp
   calculus_test.cpp)
-target_link_libraries(quatframe_tests PRIVATE quatframe::quatframe quatframe::frames_file GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest
+target_link_libraries(quatframe_tests PRIVATE quatframe::quatframe quatframe::batch quatframe::frames_file GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(quatframe_tests PRIVATE QUATFRAME_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
   QUATFRAME_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -26,32 +26,49 @@ target_compile_options(quatframe_tests PRIVATE ${QUATFRAME_WARNINGS})
 include(GoogleTest)
 gtest_discover_tests(quatframe_tests DISCOVERY_TIMEOUT 60)
 
-# The batch kernels and the Euler conversions again, built for wider SIMD so that the code paths
-# only those targets compile run too: the AoS streaming stores (AVX) and SLEEF's 4- and 8-lane
-# atan2 (AVX2 + FMA, AVX-512). Built only where this machine has the instructions; the main test
-# binary is baseline x86-64 (SLEEF's 2-lane atan2, chosen at run time).
+# Each dispatch target of the batch component, forced by QUATFRAME_BATCH_TARGET: the batch
+# tests (which include the streaming stores above 8 MiB and every SLEEF width) and the accuracy
+# report's batch rows run once per target this CPU has; Batch.DispatchFollowsTheEnvironment
+# checks that the forced target is the one in use. Detected at configure time with the same
+# builtins the dispatcher uses.
 include(CheckCXXSourceRuns)
-check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx\") ? 0 : 1; }" QUATFRAME_HOST_HAS_AVX)
 check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
   QUATFRAME_HOST_HAS_AVX2)
-check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx512f\") ? 0 : 1; }" QUATFRAME_HOST_HAS_AVX512)
-function(quatframe_simd_tests name flags)
-  add_executable(quatframe_${name}_tests batch_test.cpp euler_test.cpp scipy_reference_test.cpp)
-  target_link_libraries(quatframe_${name}_tests PRIVATE quatframe::quatframe GTest::gtest GTest::gtest_main
-    nlohmann_json::nlohmann_json)
-  target_compile_definitions(quatframe_${name}_tests PRIVATE QUATFRAME_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
-  target_compile_options(quatframe_${name}_tests PRIVATE ${QUATFRAME_WARNINGS} ${flags})
-  gtest_discover_tests(quatframe_${name}_tests TEST_PREFIX ${name}. DISCOVERY_TIMEOUT 60)
-endfunction()
-if(QUATFRAME_HOST_HAS_AVX)
-  quatframe_simd_tests(avx "-mavx")
-endif()
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx512f\") && __builtin_cpu_supports(\"avx512dq\") &&
+  __builtin_cpu_supports(\"avx512vl\") && __builtin_cpu_supports(\"avx512bw\") ? 0 : 1; }" QUATFRAME_HOST_HAS_AVX512)
+set(_dispatch_targets baseline)
 if(QUATFRAME_HOST_HAS_AVX2)
-  quatframe_simd_tests(avx2 "-mavx2;-mfma")
+  list(APPEND _dispatch_targets avx2)
 endif()
 if(QUATFRAME_HOST_HAS_AVX512)
-  quatframe_simd_tests(avx512 "-mavx512f;-mavx2;-mfma")
+  list(APPEND _dispatch_targets avx512)
 endif()
+foreach(target IN LISTS _dispatch_targets)
+  add_test(NAME dispatch.${target}.batch COMMAND quatframe_tests --gtest_filter=Batch.*)
+  set_tests_properties(dispatch.${target}.batch PROPERTIES ENVIRONMENT "QUATFRAME_BATCH_TARGET=${target}"
+    LABELS dispatch)
+endforeach()
+
+# No public header mentions an instruction set or an optional library, and no function of the
+# batch component outside its per-target kernel namespaces uses AVX registers (so no inline
+# function another translation unit also defines can be the AVX-512 copy).
+add_test(NAME dispatch.headers_have_no_isa_macros
+  COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include -P ${CMAKE_CURRENT_SOURCE_DIR}/dispatch/check_headers.cmake)
+find_program(QUATFRAME_OBJDUMP NAMES objdump)
+if(QUATFRAME_OBJDUMP AND TARGET quatframe_batch)
+  add_test(NAME dispatch.wide_registers_only_in_target_kernels
+    COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${QUATFRAME_OBJDUMP} -DLIBRARY=$<TARGET_FILE:quatframe_batch>
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/dispatch/check_object.cmake)
+endif()
+# Two translation units, one built with -mavx512f and one without, in one program: it links,
+# both see one dispatcher, and the results agree.
+add_executable(quatframe_two_tu_test dispatch/two_tu_main.cpp dispatch/two_tu_other.cpp)
+target_link_libraries(quatframe_two_tu_test PRIVATE quatframe::quatframe quatframe::batch)
+if(QUATFRAME_HOST_HAS_AVX512)
+  set_source_files_properties(dispatch/two_tu_other.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx2;-mfma")
+endif()
+add_test(NAME dispatch.two_translation_units COMMAND quatframe_two_tu_test)
+set_tests_properties(dispatch.two_translation_units PROPERTIES LABELS dispatch)
 
 # Compile-only checks: programs that must compile (the controls: every warning an error), and
 # programs that must NOT, each matched on its quatframe message (every error line must be it:

@@ -1,6 +1,7 @@
 // Batch kernels agree with the one-at-a-time functions (which the other tests check against
 // independent references), in every layout.
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <type_traits>
@@ -15,14 +16,10 @@ namespace {
 using Q = quatframe::Quaternion<double>;
 using V = quatframe::Vector3<double>;
 constexpr double eps = std::numeric_limits<double>::epsilon();
-// With FMA instructions (the avx2 and avx512 test binaries) the compiler may contract a·b + c
-// differently where a function is inlined into a batch loop than where it stands alone, so a
-// batch result may differ from the one-at-a-time function by an ulp or two. Elsewhere: equal.
-#ifdef __FMA__
-constexpr double same_as_scalar = 4 * eps;
-#else
-constexpr double same_as_scalar = 0.0;
-#endif
+// The AVX2 and AVX-512 kernels use FMA instructions, so a batch result may differ from the
+// one-at-a-time (baseline) function by an ulp or two; the baseline kernels equal it exactly.
+// Which kernels run is the dispatcher's choice (QUATFRAME_BATCH_TARGET in the dispatch.* tests).
+const double same_as_scalar = quatframe::batch_target() == quatframe::BatchTarget::baseline ? 0.0 : 4 * eps;
 
 TEST(Batch, OneRotationAoSAndSoA) {
   std::mt19937_64 rng(3);
@@ -285,3 +282,18 @@ TEST(Batch, EigenFormsRejectSizesThatDiffer) {
 }
 
 }  // namespace
+
+TEST(Batch, DispatchFollowsTheEnvironment) {
+  // dispatch.<target>.batch runs these tests with QUATFRAME_BATCH_TARGET=<target>: the forced
+  // target must be the one in use, and the baseline is always there.
+  const char* requested = std::getenv("QUATFRAME_BATCH_TARGET");
+  if (requested != nullptr) {
+    EXPECT_STREQ(quatframe::batch_target_name(quatframe::batch_target()), requested);
+  }
+  EXPECT_TRUE(quatframe::batch_target_supported(quatframe::BatchTarget::baseline));
+  const auto before = quatframe::batch_target();
+  EXPECT_TRUE(quatframe::set_batch_target(quatframe::BatchTarget::baseline));
+  EXPECT_EQ(quatframe::batch_target(), quatframe::BatchTarget::baseline);
+  EXPECT_TRUE(quatframe::set_batch_target(before));
+  EXPECT_EQ(quatframe::batch_target(), before);
+}

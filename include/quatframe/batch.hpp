@@ -3,302 +3,138 @@
 //
 // Layouts: array of structures (AoS) `x0 y0 z0 x1 y1 z1 …`, quaternions `w0 x0 y0 z0 w1 …`
 // (scalar first, as everywhere in quatframe); structure of arrays (SoA) as separate x, y, z arrays.
+//
+// For float and double these are compiled functions of the batch component (CMake target
+// quatframe::batch, src/batch/): each has a version per instruction set (baseline x86-64, AVX2 +
+// FMA, AVX-512), and one dispatcher picks the best the CPU has at run time, so that a program
+// built for baseline x86-64 uses AVX-512 where it runs on it, and translation units built with
+// different -m flags share one definition. Nothing in this header depends on compiler flags.
+// Other scalar types (long double, automatic-differentiation scalars) take the header templates
+// below, plain loops.
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
 #include <string>
 #include <type_traits>
 
-#if defined(__AVX__)
-#include <immintrin.h>
-#endif
-
+#include "detail/batch_kernels.hpp"
 #include "euler.hpp"
 #include "matrix.hpp"
 
 namespace quatframe {
 
+/// The instruction sets the batch component has kernels for.
+enum class BatchTarget { baseline, avx2, avx512 };
+
+/// The target the batch functions use now: the best this CPU has, unless the environment variable
+/// QUATFRAME_BATCH_TARGET (baseline, avx2, avx512; read once, at the first batch call) or
+/// set_batch_target chose another that the CPU has.
+[[nodiscard]] BatchTarget batch_target() noexcept;
+/// Whether this CPU (and its operating system) can run `target`'s kernels.
+[[nodiscard]] bool batch_target_supported(BatchTarget target) noexcept;
+/// Makes every later batch call, in any thread, use `target`; returns false and changes nothing
+/// when the CPU cannot run it. For tests and measurements: the default is already the best.
+bool set_batch_target(BatchTarget target) noexcept;
+/// "baseline", "avx2" or "avx512".
+[[nodiscard]] const char* batch_target_name(BatchTarget target) noexcept;
+
 namespace detail {
-
-/// Out-of-cache batches: above this many output bytes the AoS kernels write with non-temporal
-/// (streaming) stores, which skip the read-for-ownership of each output cache line; at N = 1e7
-/// on this project's machine that lifted the one-rotation batch from 80 % of memcpy to above it
-/// (docs/performance.md).
-constexpr std::size_t streaming_bytes = std::size_t(8) << 20;
-
 template <typename T>
-void rotate_aos(const Matrix3<T>& m, const T* in_xyz, T* out_xyz, std::size_t begin, std::size_t end) noexcept {
-  const T m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2), m20 = m(2, 0),
-          m21 = m(2, 1), m22 = m(2, 2);
-  for (std::size_t i = begin; i < end; ++i) {
-    const T x = in_xyz[3 * i], y = in_xyz[3 * i + 1], z = in_xyz[3 * i + 2];
-    out_xyz[3 * i] = m00 * x + m01 * y + m02 * z;
-    out_xyz[3 * i + 1] = m10 * x + m11 * y + m12 * z;
-    out_xyz[3 * i + 2] = m20 * x + m21 * y + m22 * z;
-  }
-}
-
-/// q[i] ⊗ in[i] ⊗ q[i]* for i in [begin, end): v + 2w(u × v) + 2u × (u × v).
+inline constexpr bool compiled_batch_scalar = std::is_same_v<T, float> || std::is_same_v<T, double>;
 template <typename T>
-void rotate_each_aos(const T* q_wxyz, const T* in_xyz, T* out_xyz, std::size_t begin, std::size_t end) noexcept {
-  for (std::size_t i = begin; i < end; ++i) {
-    const T w = q_wxyz[4 * i], ux = q_wxyz[4 * i + 1], uy = q_wxyz[4 * i + 2], uz = q_wxyz[4 * i + 3];
-    const T x = in_xyz[3 * i], y = in_xyz[3 * i + 1], z = in_xyz[3 * i + 2];
-    const T tx = T(2) * (uy * z - uz * y), ty = T(2) * (uz * x - ux * z), tz = T(2) * (ux * y - uy * x);
-    out_xyz[3 * i] = x + w * tx + (uy * tz - uz * ty);
-    out_xyz[3 * i + 1] = y + w * ty + (uz * tx - ux * tz);
-    out_xyz[3 * i + 2] = z + w * tz + (ux * ty - uy * tx);
-  }
-}
-
-#if defined(__AVX__)
-/// Vectors per 96-byte block: 4 double or 8 float 3-vectors, three 32-byte stores.
-template <typename T>
-constexpr std::size_t streaming_block = 96 / (3 * sizeof(T));
-
-/// How many leading vectors to write plainly before out_xyz + 3·head is 32-byte aligned; n if it
-/// never is (out_xyz not aligned to its scalar, or too short).
-template <typename T>
-std::size_t streaming_head(const T* out_xyz, std::size_t n) noexcept {
-  const auto address = reinterpret_cast<std::uintptr_t>(out_xyz);
-  if (address % sizeof(T) != 0) return n;
-  std::size_t head = 0;
-  while (head < n && (address + 3 * sizeof(T) * head) % 32 != 0) ++head;
-  return head;
-}
-
-/// Streams one 96-byte block from an aligned buffer to a 32-byte aligned destination.
-template <typename T>
-void stream_block(T* dst, const T* buffer) noexcept {
-  if constexpr (std::is_same_v<T, double>) {
-    _mm256_stream_pd(dst, _mm256_load_pd(buffer));
-    _mm256_stream_pd(dst + 4, _mm256_load_pd(buffer + 4));
-    _mm256_stream_pd(dst + 8, _mm256_load_pd(buffer + 8));
-  } else {
-    static_assert(std::is_same_v<T, float>);
-    _mm256_stream_ps(dst, _mm256_load_ps(buffer));
-    _mm256_stream_ps(dst + 8, _mm256_load_ps(buffer + 8));
-    _mm256_stream_ps(dst + 16, _mm256_load_ps(buffer + 16));
-  }
-}
-#endif
-
+using if_header_batch = std::enable_if_t<!compiled_batch_scalar<T>, int>;
 }  // namespace detail
 
 /// out[i] = ^A_B q · in[i] for n AoS vectors (coordinates in A → in B), through the matrix of q,
-/// computed once. `in` and `out` may be the same array. With AVX, float or double, and more than
-/// 8 MiB of output, the output is written with streaming stores (it would not stay in cache).
-template <typename T>
+/// computed once. `in` and `out` may be the same array. With AVX2 or AVX-512 and more than 8 MiB
+/// of output, the output is written with streaming stores (it would not stay in cache).
+void transform_vectors(const Quaternion<double>& q_A_B, const double* in_xyz, double* out_xyz, std::size_t n) noexcept;
+void transform_vectors(const Quaternion<float>& q_A_B, const float* in_xyz, float* out_xyz, std::size_t n) noexcept;
+template <typename T, detail::if_header_batch<T> = 0>
 void transform_vectors(const Quaternion<T>& q_A_B, const T* in_xyz, T* out_xyz, std::size_t n) noexcept {
-  const Matrix3<T> m = matrix_from_quaternion(q_A_B);
-#if defined(__AVX__)
-  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
-    const std::size_t head = detail::streaming_head(out_xyz, n);
-    if (3 * sizeof(T) * n >= detail::streaming_bytes && head < n) {
-      detail::rotate_aos(m, in_xyz, out_xyz, 0, head);
-      const T m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2),
-              m20 = m(2, 0), m21 = m(2, 1), m22 = m(2, 2);
-      constexpr std::size_t per_block = detail::streaming_block<T>;
-      alignas(32) T buffer[3 * per_block];
-      std::size_t i = head;
-      for (; i + per_block <= n; i += per_block) {
-        for (std::size_t k = 0; k < per_block; ++k) {
-          const T x = in_xyz[3 * (i + k)], y = in_xyz[3 * (i + k) + 1], z = in_xyz[3 * (i + k) + 2];
-          buffer[3 * k] = m00 * x + m01 * y + m02 * z;
-          buffer[3 * k + 1] = m10 * x + m11 * y + m12 * z;
-          buffer[3 * k + 2] = m20 * x + m21 * y + m22 * z;
-        }
-        detail::stream_block(out_xyz + 3 * i, buffer);
-      }
-      _mm_sfence();  // streaming stores are weakly ordered: make them visible before returning
-      detail::rotate_aos(m, in_xyz, out_xyz, i, n);
-      return;
-    }
-  }
-#endif
-  detail::rotate_aos(m, in_xyz, out_xyz, 0, n);
+  detail::rotate_aos(matrix_from_quaternion(q_A_B), in_xyz, out_xyz, 0, n);
 }
 
 /// The same for SoA vectors: (x[i], y[i], z[i]) → (ox[i], oy[i], oz[i]).
-template <typename T>
+void transform_vectors(const Quaternion<double>& q_A_B, const double* x, const double* y, const double* z, double* ox,
+                       double* oy, double* oz, std::size_t n) noexcept;
+void transform_vectors(const Quaternion<float>& q_A_B, const float* x, const float* y, const float* z, float* ox,
+                       float* oy, float* oz, std::size_t n) noexcept;
+template <typename T, detail::if_header_batch<T> = 0>
 void transform_vectors(const Quaternion<T>& q_A_B, const T* x, const T* y, const T* z, T* ox, T* oy, T* oz,
                        std::size_t n) noexcept {
-  const Matrix3<T> m = matrix_from_quaternion(q_A_B);
-  const T m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2), m20 = m(2, 0),
-          m21 = m(2, 1), m22 = m(2, 2);
-  for (std::size_t i = 0; i < n; ++i) {
-    const T a = x[i], b = y[i], c = z[i];
-    ox[i] = m00 * a + m01 * b + m02 * c;
-    oy[i] = m10 * a + m11 * b + m12 * c;
-    oz[i] = m20 * a + m21 * b + m22 * c;
-  }
+  detail::rotate_soa(matrix_from_quaternion(q_A_B), x, y, z, ox, oy, oz, n);
 }
 
 /// out[i] = q[i] ⊗ in[i] ⊗ q[i]* for n AoS vectors, each with its own unit quaternion (`q_wxyz`
 /// holds 4n scalars, scalar first): v + 2w(u × v) + 2u × (u × v). Streaming stores above 8 MiB of
 /// output, as for one rotation.
-template <typename T>
+void transform_vectors(const double* q_wxyz, const double* in_xyz, double* out_xyz, std::size_t n) noexcept;
+void transform_vectors(const float* q_wxyz, const float* in_xyz, float* out_xyz, std::size_t n) noexcept;
+template <typename T, detail::if_header_batch<T> = 0>
 void transform_vectors(const T* q_wxyz, const T* in_xyz, T* out_xyz, std::size_t n) noexcept {
-#if defined(__AVX__)
-  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
-    const std::size_t head = detail::streaming_head(out_xyz, n);
-    if (3 * sizeof(T) * n >= detail::streaming_bytes && head < n) {
-      detail::rotate_each_aos(q_wxyz, in_xyz, out_xyz, 0, head);
-      constexpr std::size_t per_block = detail::streaming_block<T>;
-      alignas(32) T buffer[3 * per_block];
-      std::size_t i = head;
-      for (; i + per_block <= n; i += per_block) {
-        // The block's vectors into the buffer (its indices shifted so that vector i lands at 0).
-        detail::rotate_each_aos(q_wxyz + 4 * i, in_xyz + 3 * i, buffer, 0, per_block);
-        detail::stream_block(out_xyz + 3 * i, buffer);
-      }
-      _mm_sfence();
-      detail::rotate_each_aos(q_wxyz, in_xyz, out_xyz, i, n);
-      return;
-    }
-  }
-#endif
   detail::rotate_each_aos(q_wxyz, in_xyz, out_xyz, 0, n);
 }
 
 /// Euler angles (3n, in sequence order) of n unit quaternions ^A_B q (4n, scalar first); see
 /// euler_from_quaternion for the ranges and the gimbal-lock rule. `gimbal_lock` (n flags) may be
 /// null; a flag is set when the middle angle is within `lock_tolerance` (radians) of its lock.
-/// Blocks of 8 (double) or 16 (float) quaternions share their 3 × 8 or 3 × 16 atan2 calls,
-/// which with SLEEF run in SIMD registers (detail::atan2_n; the tail goes one at a time). The
-/// results are those of euler_from_quaternion on each quaternion to within an ulp: SLEEF's atan2
-/// is within 1 ulp of the true angle, libm's (one at a time) within 0.5.
-template <typename T>
+/// Blocks of 8 (double) or 16 (float) quaternions share their 3 × 8 or 3 × 16 atan2 calls, which
+/// the compiled kernels send to SLEEF's SIMD atan2 (2, 4 or 8 doubles per register by target;
+/// the tail goes one at a time). The results are those of euler_from_quaternion on each
+/// quaternion to within an ulp: SLEEF's atan2 is within 1 ulp of the true angle, libm's within 0.5.
+void euler_from_quaternions(const double* q_wxyz, double* angles, std::size_t n, EulerSequence sequence,
+                            EulerFrame frame, bool* gimbal_lock = nullptr,
+                            double lock_tolerance = gimbal_lock_tolerance<double>()) noexcept;
+void euler_from_quaternions(const float* q_wxyz, float* angles, std::size_t n, EulerSequence sequence,
+                            EulerFrame frame, bool* gimbal_lock = nullptr,
+                            float lock_tolerance = gimbal_lock_tolerance<float>()) noexcept;
+template <typename T, detail::if_header_batch<T> = 0>
 void euler_from_quaternions(const T* q_wxyz, T* angles, std::size_t n, EulerSequence sequence, EulerFrame frame,
                             bool* gimbal_lock = nullptr, T lock_tolerance = gimbal_lock_tolerance<T>()) noexcept {
-  const detail::EulerPlan plan(sequence, frame);
-  constexpr std::size_t block = 64 / sizeof(T);
-  std::size_t i = 0;
-  for (; i + block <= n; i += block) {
-    T y[3 * block], x[3 * block], half[3 * block];
-    for (std::size_t e = 0; e < block; ++e) {
-      const T* q = q_wxyz + 4 * (i + e);
-      T ye[3], xe[3];
-      detail::euler_half_angles(q[0], q[1], q[2], q[3], plan, ye, xe);
-      for (int m = 0; m < 3; ++m) y[3 * e + m] = ye[m], x[3 * e + m] = xe[m];
-    }
-    detail::atan2_n<3 * block>(y, x, half);
-    for (std::size_t e = 0; e < block; ++e) {
-      const T he[3] = {half[3 * e], half[3 * e + 1], half[3 * e + 2]};
-      const bool lock =
-          detail::euler_finish(plan, x[3 * e + 2], y[3 * e + 2], he, lock_tolerance, angles + 3 * (i + e)).lock;
-      if (gimbal_lock != nullptr) gimbal_lock[i + e] = lock;
-    }
-  }
-  for (; i < n; ++i) {
-    const T* q = q_wxyz + 4 * i;
-    const bool lock = detail::euler_one(q[0], q[1], q[2], q[3], plan, lock_tolerance, angles + 3 * i).lock;
-    if (gimbal_lock != nullptr) gimbal_lock[i] = lock;
-  }
+  detail::euler_blocks<detail::OneByOneAtan2>(q_wxyz, angles, n, detail::EulerPlan(sequence, frame), gimbal_lock,
+                                              lock_tolerance);
 }
 
 /// out[i] = a[i] ⊗ b[i] for n pairs of quaternions (4n each, scalar first): with a[i] = ^A_B q and
-/// b[i] = ^B_C q, out[i] = ^A_C q. `out` may be `a` or `b`.
-/// With AVX: one quaternion per 256-bit (double) or 128-bit (float) register, explicitly, because what GCC 12 makes
-/// of the plain loop with AVX-512 (two quaternions per unaligned 512-bit access) runs at half
-/// the memory bandwidth once the arrays leave the cache (measured at N = 1e6: 180 against
-/// 400 million per second for 64-byte aligned arrays or 256-bit code).
-template <typename T>
+/// b[i] = ^B_C q, out[i] = ^A_C q. `out` may be `a` or `b`. Not renormalised (a batch of products
+/// of unit quaternions is unit to a few ε; FrameRotation's product renormalises).
+void compose_rotations(const double* a_wxyz, const double* b_wxyz, double* out_wxyz, std::size_t n) noexcept;
+void compose_rotations(const float* a_wxyz, const float* b_wxyz, float* out_wxyz, std::size_t n) noexcept;
+template <typename T, detail::if_header_batch<T> = 0>
 void compose_rotations(const T* a_wxyz, const T* b_wxyz, T* out_wxyz, std::size_t n) noexcept {
-  std::size_t first = 0;
-#if defined(__AVX__)
-  if constexpr (std::is_same_v<T, double>) {
-    // c = aw·b + ax·(−bx, bw, −bz, by) + ay·(−by, bz, bw, −bx) + az·(−bz, −by, bx, bw): the terms
-    // in the order of operator*, each sign folded into the broadcast factor.
-    const __m256d sx = _mm256_setr_pd(-1, 1, -1, 1), sy = _mm256_setr_pd(-1, 1, 1, -1),
-                  sz = _mm256_setr_pd(-1, -1, 1, 1);
-    for (; first < n; ++first) {
-      const T* a = a_wxyz + 4 * first;
-      const __m256d b = _mm256_loadu_pd(b_wxyz + 4 * first);
-      const __m256d b_x = _mm256_permute_pd(b, 0x5);                 // bx bw bz by
-      const __m256d b_y = _mm256_permute2f128_pd(b, b, 0x1);         // by bz bw bx
-      const __m256d b_z = _mm256_permute_pd(b_y, 0x5);               // bz by bx bw
-      const __m256d fw = _mm256_broadcast_sd(a), fx = _mm256_mul_pd(_mm256_broadcast_sd(a + 1), sx),
-                    fy = _mm256_mul_pd(_mm256_broadcast_sd(a + 2), sy), fz = _mm256_mul_pd(_mm256_broadcast_sd(a + 3), sz);
-#if defined(__FMA__)
-      const __m256d c = _mm256_fmadd_pd(fz, b_z, _mm256_fmadd_pd(fy, b_y, _mm256_fmadd_pd(fx, b_x, _mm256_mul_pd(fw, b))));
-#else
-      const __m256d c = _mm256_add_pd(
-          _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(fw, b), _mm256_mul_pd(fx, b_x)), _mm256_mul_pd(fy, b_y)),
-          _mm256_mul_pd(fz, b_z));
-#endif
-      _mm256_storeu_pd(out_wxyz + 4 * first, c);
-    }
-  } else if constexpr (std::is_same_v<T, float>) {  // the same in one 128-bit register
-    const __m128 sx = _mm_setr_ps(-1, 1, -1, 1), sy = _mm_setr_ps(-1, 1, 1, -1), sz = _mm_setr_ps(-1, -1, 1, 1);
-    for (; first < n; ++first) {
-      const T* a = a_wxyz + 4 * first;
-      const __m128 b = _mm_loadu_ps(b_wxyz + 4 * first);
-      const __m128 b_x = _mm_permute_ps(b, _MM_SHUFFLE(2, 3, 0, 1));  // bx bw bz by
-      const __m128 b_y = _mm_permute_ps(b, _MM_SHUFFLE(1, 0, 3, 2));  // by bz bw bx
-      const __m128 b_z = _mm_permute_ps(b, _MM_SHUFFLE(0, 1, 2, 3));  // bz by bx bw
-      const __m128 fw = _mm_broadcast_ss(a), fx = _mm_mul_ps(_mm_broadcast_ss(a + 1), sx),
-                   fy = _mm_mul_ps(_mm_broadcast_ss(a + 2), sy), fz = _mm_mul_ps(_mm_broadcast_ss(a + 3), sz);
-#if defined(__FMA__)
-      const __m128 c = _mm_fmadd_ps(fz, b_z, _mm_fmadd_ps(fy, b_y, _mm_fmadd_ps(fx, b_x, _mm_mul_ps(fw, b))));
-#else
-      const __m128 c =
-          _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(fw, b), _mm_mul_ps(fx, b_x)), _mm_mul_ps(fy, b_y)), _mm_mul_ps(fz, b_z));
-#endif
-      _mm_storeu_ps(out_wxyz + 4 * first, c);
-    }
-  }
-#endif
-  for (std::size_t i = first; i < n; ++i) {
-    const Quaternion<T> a(a_wxyz[4 * i], a_wxyz[4 * i + 1], a_wxyz[4 * i + 2], a_wxyz[4 * i + 3]);
-    const Quaternion<T> b(b_wxyz[4 * i], b_wxyz[4 * i + 1], b_wxyz[4 * i + 2], b_wxyz[4 * i + 3]);
-    const Quaternion<T> c = a * b;
-    out_wxyz[4 * i] = c.w();
-    out_wxyz[4 * i + 1] = c.x();
-    out_wxyz[4 * i + 2] = c.y();
-    out_wxyz[4 * i + 3] = c.z();
-  }
+  detail::compose_plain(a_wxyz, b_wxyz, out_wxyz, 0, n);
 }
 
 /// Matrices ^A_B M (9n, each row by row) of n unit quaternions ^A_B q (4n, scalar first); see
 /// matrix_from_quaternion.
-template <typename T>
+void matrices_from_quaternions(const double* q_wxyz, double* m_rows, std::size_t n) noexcept;
+void matrices_from_quaternions(const float* q_wxyz, float* m_rows, std::size_t n) noexcept;
+template <typename T, detail::if_header_batch<T> = 0>
 void matrices_from_quaternions(const T* q_wxyz, T* m_rows, std::size_t n) noexcept {
-  for (std::size_t i = 0; i < n; ++i) {
-    const Matrix3<T> m = matrix_from_quaternion(
-        Quaternion<T>(q_wxyz[4 * i], q_wxyz[4 * i + 1], q_wxyz[4 * i + 2], q_wxyz[4 * i + 3]));
-    Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(m_rows + 9 * i) = m;
-  }
+  detail::matrices_plain(q_wxyz, m_rows, n);
 }
 
 /// Quaternions ^A_B q (4n, scalar first) of n rotation matrices ^A_B M (9n, each row by row), by
 /// quaternion_from_matrix_unchecked: the matrices are not validated and the results not
 /// normalised (unit to a few ε for an orthonormal input).
-template <typename T>
+void quaternions_from_matrices(const double* m_rows, double* q_wxyz, std::size_t n) noexcept;
+void quaternions_from_matrices(const float* m_rows, float* q_wxyz, std::size_t n) noexcept;
+template <typename T, detail::if_header_batch<T> = 0>
 void quaternions_from_matrices(const T* m_rows, T* q_wxyz, std::size_t n) noexcept {
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Map<const Eigen::Matrix<T, 3, 3, Eigen::RowMajor>> m(m_rows + 9 * i);
-    const Quaternion<T> q = quaternion_from_matrix_unchecked(Matrix3<T>(m));
-    q_wxyz[4 * i] = q.w();
-    q_wxyz[4 * i + 1] = q.x();
-    q_wxyz[4 * i + 2] = q.y();
-    q_wxyz[4 * i + 3] = q.z();
-  }
+  detail::quaternions_from_matrices_plain(m_rows, q_wxyz, n);
 }
 
 /// Frame quaternions (4n, scalar first) of n sets of Euler angles (3n); see quaternion_from_euler.
 /// Angles must be finite (not checked).
-template <typename T>
+void quaternions_from_euler(const double* angles, double* q_wxyz, std::size_t n, EulerSequence sequence,
+                            EulerFrame frame) noexcept;
+void quaternions_from_euler(const float* angles, float* q_wxyz, std::size_t n, EulerSequence sequence,
+                            EulerFrame frame) noexcept;
+template <typename T, detail::if_header_batch<T> = 0>
 void quaternions_from_euler(const T* angles, T* q_wxyz, std::size_t n, EulerSequence sequence,
                             EulerFrame frame) noexcept {
-  for (std::size_t i = 0; i < n; ++i) {
-    const Quaternion<T> q = detail::quaternion_from_euler_unchecked(angles + 3 * i, sequence, frame);
-    q_wxyz[4 * i] = q.w();
-    q_wxyz[4 * i + 1] = q.x();
-    q_wxyz[4 * i + 2] = q.y();
-    q_wxyz[4 * i + 3] = q.z();
-  }
+  detail::quaternions_from_euler_plain(angles, q_wxyz, n, sequence, frame);
 }
 
 // Eigen forms. A 3 × N matrix (Matrix3X, or a Map of a buffer) holds one vector per column: the

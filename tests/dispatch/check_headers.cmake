@@ -1,0 +1,15 @@
+# Fails when a public header names an instruction-set macro or an optional library's: the meaning
+# of a header must not depend on -m flags or on what was found at configure time.
+file(GLOB_RECURSE headers ${INCLUDE_DIR}/*.hpp)
+set(bad "")
+foreach(h IN LISTS headers)
+  file(STRINGS ${h} lines REGEX "__(AVX|SSE|FMA|ARM_NEON|AVX2|AVX512)[A-Z0-9_]*__|QUATFRAME_HAVE_|immintrin|sleef")
+  foreach(line IN LISTS lines)
+    string(APPEND bad "${h}: ${line}\n")
+  endforeach()
+endforeach()
+list(LENGTH headers count)
+if(NOT bad STREQUAL "")
+  message(FATAL_ERROR "public headers that depend on compiler flags or optional libraries:\n${bad}")
+endif()
+message(STATUS "${count} public headers, none names an instruction set or an optional library")
