@@ -47,14 +47,20 @@ if(QUATFRAME_BUILD_BATCH)
   list(APPEND QUATFRAME_INSTALL_TARGETS quatframe_batch)
 endif()
 
-# The frames-file loader (<quatframe/frames_file.hpp>) also needs toml++.
-find_package(tomlplusplus 3 REQUIRED)
-add_library(quatframe_frames_file INTERFACE)
-add_library(quatframe::frames_file ALIAS quatframe_frames_file)
-set_target_properties(quatframe_frames_file PROPERTIES EXPORT_NAME frames_file)
-target_link_libraries(quatframe_frames_file INTERFACE quatframe tomlplusplus::tomlplusplus)
+# The frames-file loader (<quatframe/frames_file.hpp>) also needs toml++: built when toml++ is
+# there (the tool needs it; scripts/setup installs it), left out otherwise.
+find_package(tomlplusplus 3 QUIET)
+if(tomlplusplus_FOUND)
+  add_library(quatframe_frames_file INTERFACE)
+  add_library(quatframe::frames_file ALIAS quatframe_frames_file)
+  set_target_properties(quatframe_frames_file PROPERTIES EXPORT_NAME frames_file)
+  target_link_libraries(quatframe_frames_file INTERFACE quatframe tomlplusplus::tomlplusplus)
+  list(APPEND QUATFRAME_INSTALL_TARGETS quatframe_frames_file)
+else()
+  message(STATUS "toml++ not found: the frames_file component (and the tool) are not built")
+endif()
 
-install(TARGETS quatframe quatframe_frames_file ${QUATFRAME_INSTALL_TARGETS} EXPORT quatframeTargets)
+install(TARGETS quatframe ${QUATFRAME_INSTALL_TARGETS} EXPORT quatframeTargets)
 install(DIRECTORY include/quatframe DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(QUATFRAME_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/quatframe)
 install(EXPORT quatframeTargets NAMESPACE quatframe:: DESTINATION ${QUATFRAME_CMAKE_DIR})
@@ -82,6 +88,10 @@ if(PROJECT_IS_TOP_LEVEL)
   set(QUATFRAME_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
   if(QUATFRAME_BUILD_TOOLS)
+    if(NOT TARGET quatframe_frames_file OR NOT TARGET quatframe_batch)
+      message(FATAL_ERROR "the tool needs toml++ (libtomlplusplus-dev) and the batch component: run scripts/setup, "
+                          "or configure with -DQUATFRAME_BUILD_TOOLS=OFF -DQUATFRAME_BUILD_TESTS=OFF for the library alone")
+    endif()
     add_subdirectory(tools/quatframe)
     add_subdirectory(tools/accuracy)
   endif()

@@ -70,6 +70,12 @@ endif()
 add_test(NAME dispatch.two_translation_units COMMAND quatframe_two_tu_test)
 set_tests_properties(dispatch.two_translation_units PROPERTIES LABELS dispatch)
 
+# The non-throwing forms in a build without exceptions (-fno-exceptions, every warning an error).
+add_executable(quatframe_no_exceptions_test no_exceptions/no_exceptions.cpp)
+target_link_libraries(quatframe_no_exceptions_test PRIVATE quatframe::quatframe)
+target_compile_options(quatframe_no_exceptions_test PRIVATE -fno-exceptions ${QUATFRAME_WARNINGS} -Werror)
+add_test(NAME no_exceptions.try_forms COMMAND quatframe_no_exceptions_test)
+
 # Compile-only checks: programs that must compile (the controls: every warning an error), and
 # programs that must NOT, each matched on its quatframe message (every error line must be it:
 # check_compile.cmake), by the build's compiler and by clang when it is installed (scripts/setup
@@ -123,6 +129,7 @@ quatframe_static_test(checker_refuses_an_unrelated_error frame_chain.cpp WILL_FA
 quatframe_static_test(checker_refuses_a_second_error frame_chain.cpp WILL_FAIL
   DEFINES QUATFRAME_MISMATCHED_ASSIGNMENT QUATFRAME_UNRELATED_ERROR EXPECT_ERROR ${_swapped})
 quatframe_static_test(transforms_compile transform_types.cpp)
+quatframe_static_test(core_header_is_light core_is_light.cpp)
 quatframe_static_test(point_plus_point_fails transform_types.cpp
   DEFINES QUATFRAME_POINT_PLUS_POINT EXPECT_ERROR "quatframe: two points do not add")
 quatframe_static_test(transform_of_bare_vector_fails transform_types.cpp

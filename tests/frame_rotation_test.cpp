@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <type_traits>
 
@@ -132,7 +133,7 @@ TYPED_TEST(CompositionStaysUnit, AMillionSelfCompositions) {
   EXPECT_LE(worst, 4 * eps);
   // The drifting product is still accepted at the default tolerance (it was refused: 9e-6 off in
   // float after 1000 products).
-  EXPECT_NO_THROW((FrameRotation<World, World, T>::from_quaternion(x.quaternion())));
+  EXPECT_NO_THROW((void)(FrameRotation<World, World, T>::from_quaternion(x.quaternion())));
 }
 
 TYPED_TEST(CompositionStaysUnit, SquaringFortyTimesKeepsLengths) {
@@ -174,3 +175,69 @@ TYPED_TEST(CompositionStaysUnit, TransformsStayRigid) {
 }
 
 }  // namespace
+
+namespace {
+
+struct TryA {};
+struct TryB {};
+using TryR = quatframe::FrameRotation<TryB, TryA>;
+
+/// The ErrorCode the throwing call throws, or nothing.
+template <typename F>
+std::optional<quatframe::ErrorCode> thrown(F&& f) {
+  try {
+    (void)f();
+  } catch (const quatframe::Error& e) {
+    return e.code();
+  }
+  return std::nullopt;
+}
+
+template <typename V>
+std::optional<quatframe::ErrorCode> reported(const quatframe::Result<V>& r) {
+  if (r) return std::nullopt;
+  return r.error();
+}
+
+}  // namespace
+
+TEST(TryForms, ReportWhatTheThrowingFormsThrow) {
+  using Q = quatframe::Quaternion<double>;
+  using V = quatframe::Vector3<double>;
+  using M = quatframe::Matrix3<double>;
+  const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
+  for (const Q& q : {Q(0.5, -0.5, -0.5, 0.5), Q(nan, 0, 0, 0), Q(0, 0, 0, 0), Q(1.1, 0, 0, 0), Q(1 + 1e-9, 0, 0, 0)}) {
+    EXPECT_EQ(reported(TryR::try_from_quaternion(q)), thrown([&] { return TryR::from_quaternion(q); }));
+  }
+  M reflection = M::Identity();
+  reflection(2, 2) = -1;
+  M with_inf = M::Identity();
+  with_inf(0, 1) = inf;
+  for (const M& m : {M(M::Identity()), reflection, M(2 * M::Identity()), with_inf}) {
+    EXPECT_EQ(reported(TryR::try_from_matrix(m)), thrown([&] { return TryR::from_matrix(m); }));
+  }
+  for (const V& axis : {V(0, 0, 1), V(0, 0, 0), V(0, 2, 0), V(nan, 0, 0)}) {
+    for (double angle : {1.0, inf}) {
+      EXPECT_EQ(reported(TryR::try_from_axis_angle(axis, angle)), thrown([&] { return TryR::from_axis_angle(axis, angle); }));
+    }
+  }
+  const double big = std::numeric_limits<double>::max();
+  for (const V& v : {V(0.1, 0.2, 0.3), V(big, big, 0), V(nan, 0, 0), V(0, inf, 0)}) {
+    EXPECT_EQ(reported(TryR::try_from_rotation_vector(v)), thrown([&] { return TryR::from_rotation_vector(v); }));
+    EXPECT_EQ(reported(TryR::try_from_mrp(v)), thrown([&] { return TryR::from_mrp(v); }));
+    EXPECT_EQ(reported(TryR::try_from_gibbs(v)), thrown([&] { return TryR::from_gibbs(v); }));
+    const auto seq = quatframe::EulerSequence::zyx();
+    EXPECT_EQ(reported(TryR::try_from_euler(v, seq, quatframe::EulerFrame::intrinsic)),
+              thrown([&] { return TryR::from_euler(v, seq, quatframe::EulerFrame::intrinsic); }));
+  }
+  for (const Q& q : {Q(0, 1, 0, 0), Q(0.5, -0.5, -0.5, 0.5)}) {
+    const auto r = TryR::from_quaternion(q);
+    EXPECT_EQ(reported(r.try_to_gibbs()), thrown([&] { return r.to_gibbs(); }));
+  }
+  for (const char* name : {"zyx", "ZXZ", "zzx", "", "xyzw"}) {
+    EXPECT_EQ(reported(quatframe::EulerSequence::try_parse(name)), thrown([&] { return quatframe::EulerSequence::parse(name); }));
+  }
+  // A Result's value() throws the ErrorCode it carries.
+  const auto bad = TryR::try_from_quaternion(Q(0, 0, 0, 0));
+  EXPECT_EQ(thrown([&] { return bad.value(); }), quatframe::ErrorCode::zero_norm);
+}

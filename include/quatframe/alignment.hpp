@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>  // cross products
 #include <Eigen/SVD>
 
 #include "matrix.hpp"
@@ -21,14 +22,14 @@ namespace quatframe {
 /// cross product of a with the coordinate axis it is least aligned with): any such axis is as
 /// small, and one is chosen deterministically. Throws Error(non_finite) or Error(zero_norm).
 template <typename T>
-Quaternion<T> minimal_rotation(const Vector3<T>& a_in_A, const Vector3<T>& b_in_B) {
+[[nodiscard]] Quaternion<T> minimal_rotation(const Vector3<T>& a_in_A, const Vector3<T>& b_in_B) {
   using std::atan2;
   using std::cos;
   using std::sin;
   detail::require_finite("direction a", a_in_A.x(), a_in_A.y(), a_in_A.z());
   detail::require_finite("direction b", b_in_B.x(), b_in_B.y(), b_in_B.z());
   if (a_in_A.isZero(0) || b_in_B.isZero(0)) {
-    throw Error(ErrorCode::zero_norm, "a zero vector has no direction to align");
+    ::quatframe::detail::raise(ErrorCode::zero_norm, "a zero vector has no direction to align");
   }
   const Vector3<T> a = detail::unit_direction(a_in_A);
   const Vector3<T> b = detail::unit_direction(b_in_B);
@@ -78,14 +79,14 @@ struct Alignment {
 /// Error(non_finite) for NaN/Inf, Error(bad_weight) for a negative weight, Error(zero_norm) when
 /// every weighted pair is zero.
 template <typename T>
-Alignment<T> align_directions(const std::vector<Vector3<T>>& a_in_A, const std::vector<Vector3<T>>& b_in_B,
+[[nodiscard]] Alignment<T> align_directions(const std::vector<Vector3<T>>& a_in_A, const std::vector<Vector3<T>>& b_in_B,
                               const std::vector<T>& weights = {}) {
   using std::abs;
   using std::sqrt;
   const std::size_t n = a_in_A.size();
-  if (n == 0) throw Error(ErrorCode::too_few, "no directions to align");
+  if (n == 0) ::quatframe::detail::raise(ErrorCode::too_few, "no directions to align");
   if (b_in_B.size() != n || (!weights.empty() && weights.size() != n)) {
-    throw Error(ErrorCode::too_few, std::to_string(n) + " directions in A, " + std::to_string(b_in_B.size()) +
+    ::quatframe::detail::raise(ErrorCode::too_few, std::to_string(n) + " directions in A, " + std::to_string(b_in_B.size()) +
                                         " in B and " + std::to_string(weights.size()) + " weights");
   }
   Matrix3<T> attitude_profile = Matrix3<T>::Zero();  // B = Σ w b aᵀ
@@ -96,16 +97,16 @@ Alignment<T> align_directions(const std::vector<Vector3<T>>& a_in_A, const std::
     detail::require_finite(("direction in A" + where).c_str(), a_in_A[i].x(), a_in_A[i].y(), a_in_A[i].z());
     detail::require_finite(("direction in B" + where).c_str(), b_in_B[i].x(), b_in_B[i].y(), b_in_B[i].z());
     if (!detail::is_finite(w) || w < T(0)) {
-      throw Error(ErrorCode::bad_weight, "weight" + where + " is " + detail::str(w) + ", not a finite number ≥ 0");
+      ::quatframe::detail::raise(ErrorCode::bad_weight, "weight" + where + " is " + detail::str(w) + ", not a finite number ≥ 0");
     }
     attitude_profile += w * b_in_B[i] * a_in_A[i].transpose();
     total += w;
   }
-  if (!(total > T(0))) throw Error(ErrorCode::too_few, "the weights of the directions sum to 0");
+  if (!(total > T(0))) ::quatframe::detail::raise(ErrorCode::too_few, "the weights of the directions sum to 0");
 
   const Eigen::JacobiSVD<Matrix3<T>> svd(attitude_profile, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Vector3<T>& s = svd.singularValues();  // descending
-  if (!(s(0) > T(0))) throw Error(ErrorCode::zero_norm, "every weighted direction is zero: nothing to align");
+  if (!(s(0) > T(0))) ::quatframe::detail::raise(ErrorCode::zero_norm, "every weighted direction is zero: nothing to align");
   Matrix3<T> u = svd.matrixU();
   const Matrix3<T>& v = svd.matrixV();
   const T d = (u.determinant() * v.determinant()) < T(0) ? T(-1) : T(1);

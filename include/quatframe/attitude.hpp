@@ -25,7 +25,7 @@ struct RelativeRotation {
 /// products have the same scalar part; one sign (w ≥ 0 of the first) is applied to both, so
 /// that at θ = π the two axes still agree.
 template <typename T>
-RelativeRotation<T> relative_rotation(const Quaternion<T>& q_A_G, const Quaternion<T>& q_B_G) {
+[[nodiscard]] RelativeRotation<T> relative_rotation(const Quaternion<T>& q_A_G, const Quaternion<T>& q_B_G) {
   using std::atan2;
   using std::sqrt;
   Quaternion<T> in_global = q_B_G * q_A_G.conjugate();
@@ -51,7 +51,7 @@ RelativeRotation<T> relative_rotation(const Quaternion<T>& q_A_G, const Quaterni
 
 /// The typed form: attitudes G_from_A = ^A_G q and G_from_B = ^B_G q in the same global frame G.
 template <typename G, typename A, typename B, typename T>
-RelativeRotation<T> relative_rotation(const FrameRotation<G, A, T>& G_from_A, const FrameRotation<G, B, T>& G_from_B) {
+[[nodiscard]] RelativeRotation<T> relative_rotation(const FrameRotation<G, A, T>& G_from_A, const FrameRotation<G, B, T>& G_from_B) {
   return relative_rotation(G_from_A.quaternion(), G_from_B.quaternion());
 }
 

@@ -36,7 +36,7 @@ class ChordalMean {
   void add(const Quaternion<T>& q, const T& weight = T(1), const T& tol = default_tolerance<T>()) {
     check_unit_quaternion(q, tol);
     if (!detail::is_finite(weight) || weight < T(0)) {
-      throw Error(ErrorCode::bad_weight, "weight " + detail::str(weight) + " is not a finite number ≥ 0");
+      ::quatframe::detail::raise(ErrorCode::bad_weight, "weight " + detail::str(weight) + " is not a finite number ≥ 0");
     }
     const Vector4<T> v = q.normalized().wxyz();
     sum_ += weight * (v * v.transpose());
@@ -53,13 +53,13 @@ class ChordalMean {
   /// equal weights, where every rotation on the geodesic between them is as near).
   [[nodiscard]] Quaternion<T> mean() const {
     using std::abs;
-    if (count_ == 0) throw Error(ErrorCode::too_few, "no rotations to average");
-    if (!(total_ > T(0))) throw Error(ErrorCode::too_few, "the weights of the rotations to average sum to 0");
+    if (count_ == 0) ::quatframe::detail::raise(ErrorCode::too_few, "no rotations to average");
+    if (!(total_ > T(0))) ::quatframe::detail::raise(ErrorCode::too_few, "the weights of the rotations to average sum to 0");
     const Eigen::SelfAdjointEigenSolver<Matrix4> solver(sum_ / total_);
     const auto& values = solver.eigenvalues();  // ascending
     const T gap = values(3) - values(2);
     if (gap <= T(16) * Eigen::NumTraits<T>::epsilon() * abs(values(3))) {
-      throw Error(ErrorCode::singular, "the mean rotation is not unique: the two largest eigenvalues of Σ w q qᵀ are " +
+      ::quatframe::detail::raise(ErrorCode::singular, "the mean rotation is not unique: the two largest eigenvalues of Σ w q qᵀ are " +
                                            detail::str(values(3)) + " and " + detail::str(values(2)));
     }
     return canonical(Quaternion<T>::from_wxyz(solver.eigenvectors().col(3)).normalized());
@@ -75,10 +75,10 @@ class ChordalMean {
 /// rotation). Throws as ChordalMean::add and ::mean, and Error(too_few) naming the counts when the
 /// weights and rotations differ in number.
 template <typename T>
-Quaternion<T> chordal_mean(const std::vector<Quaternion<T>>& qs, const std::vector<T>& weights = {},
+[[nodiscard]] Quaternion<T> chordal_mean(const std::vector<Quaternion<T>>& qs, const std::vector<T>& weights = {},
                            const T& tol = default_tolerance<T>()) {
   if (!weights.empty() && weights.size() != qs.size()) {
-    throw Error(ErrorCode::too_few, std::to_string(weights.size()) + " weights for " + std::to_string(qs.size()) +
+    ::quatframe::detail::raise(ErrorCode::too_few, std::to_string(weights.size()) + " weights for " + std::to_string(qs.size()) +
                                         " rotations");
   }
   ChordalMean<T> acc;
@@ -101,7 +101,7 @@ struct GeodesicMean {
 /// The minimiser is unique when the rotations lie within a ball of radius π/2; for data spread
 /// wider the iteration may stop at a local minimum. Throws as chordal_mean.
 template <typename T>
-GeodesicMean<T> geodesic_mean(const std::vector<Quaternion<T>>& qs, const std::vector<T>& weights = {},
+[[nodiscard]] GeodesicMean<T> geodesic_mean(const std::vector<Quaternion<T>>& qs, const std::vector<T>& weights = {},
                               int max_iterations = 100, T step_tolerance = T(-1),
                               const T& tol = default_tolerance<T>()) {
   if (step_tolerance < T(0)) step_tolerance = T(8) * Eigen::NumTraits<T>::epsilon() * T(EIGEN_PI);

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
+#include <type_traits>
 
 #include "tolerance.hpp"
 #include "unit_quaternion.hpp"
@@ -15,19 +17,34 @@ struct AxisAngle {
   T angle;
 };
 
+/// Why axis is not a finite unit axis within tol (non_finite, zero_norm, not_unit), or nothing
+/// when it is: check_unit_axis's test, without throwing or building a message.
+template <typename T>
+[[nodiscard]] std::optional<ErrorCode> unit_axis_problem(const Vector3<T>& axis,
+                                                         const T& tol = default_tolerance<T>()) noexcept(
+    std::is_floating_point_v<T>) {
+  using std::abs;
+  if (!(detail::is_finite(axis.x()) && detail::is_finite(axis.y()) && detail::is_finite(axis.z()))) {
+    return ErrorCode::non_finite;
+  }
+  const T n = detail::safe_norm(axis);
+  if (n == T(0)) return ErrorCode::zero_norm;
+  if (abs(n - T(1)) > tol) return ErrorCode::not_unit;
+  return std::nullopt;
+}
+
 /// Throws unless axis is finite (Error(non_finite)), non-zero (Error(zero_norm))
 /// and unit within tol (Error(not_unit)).
 template <typename T>
 void check_unit_axis(const Vector3<T>& axis, const T& tol = default_tolerance<T>()) {
-  using std::abs;
-  using std::sqrt;
-  detail::require_finite("axis", axis.x(), axis.y(), axis.z());
-  const T n = detail::safe_norm(axis);
-  if (n == T(0)) {
-    throw Error(ErrorCode::zero_norm, "axis is (0, 0, 0): a rotation needs a direction");
-  }
-  if (abs(n - T(1)) > tol) {
-    throw Error(ErrorCode::not_unit, "axis norm is " + detail::str(n) + ", not 1 (tolerance " + detail::str(tol) + ")");
+  const std::optional<ErrorCode> problem = unit_axis_problem(axis, tol);
+  if (!problem) return;
+  switch (*problem) {
+    case ErrorCode::non_finite: ::quatframe::detail::raise(*problem, "axis contains NaN or infinity");
+    case ErrorCode::zero_norm: ::quatframe::detail::raise(*problem, "axis is (0, 0, 0): a rotation needs a direction");
+    default:
+      ::quatframe::detail::raise(*problem, "axis norm is " + detail::str(T(detail::safe_norm(axis))) +
+                                               ", not 1 (tolerance " + detail::str(tol) + ")");
   }
 }
 
@@ -36,7 +53,7 @@ void check_unit_axis(const Vector3<T>& axis, const T& tol = default_tolerance<T>
 /// Validates with check_unit_axis(axis, tol) and a finite angle, then uses the exactly
 /// normalised axis.
 template <typename T>
-Quaternion<T> quaternion_from_axis_angle(const Vector3<T>& axis, const T& angle,
+[[nodiscard]] Quaternion<T> quaternion_from_axis_angle(const Vector3<T>& axis, const T& angle,
                                          const T& tol = default_tolerance<T>()) {
   using std::cos;
   using std::sin;
@@ -52,7 +69,7 @@ Quaternion<T> quaternion_from_axis_angle(const Vector3<T>& axis, const T& angle,
 /// The identity (angle 0) has no axis; (1, 0, 0) is returned, as Eigen's AngleAxis does.
 /// At angle π both ±axis are right; the one of the canonical quaternion is returned.
 template <typename T>
-AxisAngle<T> axis_angle_from_quaternion(const Quaternion<T>& q_in) {
+[[nodiscard]] AxisAngle<T> axis_angle_from_quaternion(const Quaternion<T>& q_in) {
   using std::atan2;
   using std::sqrt;
   const Quaternion<T> q = canonical(q_in);
@@ -69,14 +86,14 @@ AxisAngle<T> axis_angle_from_quaternion(const Quaternion<T>& q_in) {
 /// any r whose norm is finite (computed without overflow: a norm of 1e300 is a valid, if wound,
 /// angle). Throws Error(non_finite) for NaN/Inf, or a norm beyond the largest double.
 template <typename T>
-Quaternion<T> quaternion_from_rotation_vector(const Vector3<T>& r) {
+[[nodiscard]] Quaternion<T> quaternion_from_rotation_vector(const Vector3<T>& r) {
   using std::cos;
   using std::sin;
   using std::sqrt;
   detail::require_finite("rotation vector", r.x(), r.y(), r.z());
   const T angle = detail::fast_norm(r);
   if (!detail::is_finite(angle)) {
-    throw Error(ErrorCode::non_finite, "rotation vector's norm (the angle) overflows: it is beyond the largest double");
+    ::quatframe::detail::raise(ErrorCode::non_finite, "rotation vector's norm (the angle) overflows: it is beyond the largest double");
   }
   if (angle > T(1)) {
     const T half = angle / T(2);
@@ -91,7 +108,7 @@ Quaternion<T> quaternion_from_rotation_vector(const Vector3<T>& r) {
 /// quaternion_from_rotation_vector, exact for tiny angles (atan2(s, w)/s keeps full relative
 /// precision as s → 0) and continuous up to π.
 template <typename T>
-Vector3<T> rotation_vector_from_quaternion(const Quaternion<T>& q_in) {
+[[nodiscard]] Vector3<T> rotation_vector_from_quaternion(const Quaternion<T>& q_in) {
   using std::atan2;
   using std::sqrt;
   const Quaternion<T> q = canonical(q_in);

@@ -34,7 +34,7 @@ enum class BatchTarget { baseline, avx2, avx512 };
 [[nodiscard]] bool batch_target_supported(BatchTarget target) noexcept;
 /// Makes every later batch call, in any thread, use `target`; returns false and changes nothing
 /// when the CPU cannot run it. For tests and measurements: the default is already the best.
-bool set_batch_target(BatchTarget target) noexcept;
+[[nodiscard]] bool set_batch_target(BatchTarget target) noexcept;
 /// "baseline", "avx2" or "avx512".
 [[nodiscard]] const char* batch_target_name(BatchTarget target) noexcept;
 
@@ -140,7 +140,7 @@ void quaternions_from_euler(const T* angles, T* q_wxyz, std::size_t n, EulerSequ
 // Eigen forms. A 3 × N matrix (Matrix3X, or a Map of a buffer) holds one vector per column: the
 // AoS layout x0 y0 z0 x1 …; an N × 3 matrix (column-major) holds one per row: the SoA layout, x
 // then y then z. A 4 × N matrix holds one quaternion (w x y z) per column. Any unit-inner-stride
-// block binds (Eigen::Ref); sizes that differ throw Error(size_mismatch), before anything is
+// block binds (Eigen::Ref); sizes that differ ::quatframe::detail::raise(size_mismatch), before anything is
 // written.
 
 template <typename T>
@@ -160,7 +160,7 @@ using non_deduced_t = typename non_deduced<T>::type;
 
 inline void require_same_size(Eigen::Index a, Eigen::Index b, const char* what) {
   if (a != b) {
-    throw Error(ErrorCode::size_mismatch, std::string(what) + ": " + std::to_string(a) + " in, " +
+    ::quatframe::detail::raise(ErrorCode::size_mismatch, std::string(what) + ": " + std::to_string(a) + " in, " +
                                               std::to_string(b) + " out (they must be equal)");
   }
 }
@@ -198,7 +198,7 @@ void transform_columns(const Eigen::MatrixBase<DerivedQ>& quaternions,
   static_assert(DerivedQ::RowsAtCompileTime == 4 || DerivedQ::RowsAtCompileTime == Eigen::Dynamic,
                 "transform_columns: the quaternions are the columns of a 4 x N matrix (w x y z)");
   if (quaternions.rows() != 4) {
-    throw Error(ErrorCode::size_mismatch, "transform_columns: quaternions need 4 rows (w x y z), got " +
+    ::quatframe::detail::raise(ErrorCode::size_mismatch, "transform_columns: quaternions need 4 rows (w x y z), got " +
                                               std::to_string(quaternions.rows()));
   }
   const Eigen::Ref<const Matrix4X<T>> q_wxyz(quaternions.derived());

@@ -2,7 +2,6 @@
 // a named function. quatframe's own is the frame rotation ^A_B q, scalar first, Hamilton product.
 #pragma once
 
-#include <Eigen/Geometry>
 
 #include "axis_angle.hpp"
 #include "quaternion.hpp"
@@ -13,23 +12,23 @@ namespace quatframe {
 /// orientation of B in A as Eigen, scipy and ROS build it from the same axis and angle:
 /// (cos θ/2, +sin θ/2 · n). It is the conjugate, ^B_A q, and carries coordinates from B to A.
 template <typename T>
-Quaternion<T> active_from_frame(const Quaternion<T>& q_A_B) {
+[[nodiscard]] Quaternion<T> active_from_frame(const Quaternion<T>& q_A_B) {
   return q_A_B.conjugate();
 }
 /// ^A_B q from the active quaternion that turns A's axes onto B's (the conjugate).
 template <typename T>
-Quaternion<T> frame_from_active(const Quaternion<T>& active) {
+[[nodiscard]] Quaternion<T> frame_from_active(const Quaternion<T>& active) {
   return active.conjugate();
 }
 
 /// The coefficients in scalar-last order (x, y, z, w). Storage only: the meaning is unchanged.
 template <typename T>
-Vector4<T> to_scalar_last(const Quaternion<T>& q) {
+[[nodiscard]] Vector4<T> to_scalar_last(const Quaternion<T>& q) {
   return Vector4<T>(q.x(), q.y(), q.z(), q.w());
 }
 /// A quaternion from coefficients in scalar-last order (x, y, z, w).
 template <typename T>
-Quaternion<T> from_scalar_last(const Vector4<T>& xyzw) {
+[[nodiscard]] Quaternion<T> from_scalar_last(const Vector4<T>& xyzw) {
   return Quaternion<T>(xyzw(3), xyzw(0), xyzw(1), xyzw(2));
 }
 
@@ -39,57 +38,30 @@ Quaternion<T> from_scalar_last(const Vector4<T>& xyzw) {
 /// numerically the active quaternion in scalar-last order — and q̄_AC = q̄_BC ⊗_JPL q̄_AB
 /// composes in the same order as quatframe.
 template <typename T>
-Vector4<T> to_jpl(const Quaternion<T>& q_A_B) {
+[[nodiscard]] Vector4<T> to_jpl(const Quaternion<T>& q_A_B) {
   return Vector4<T>(-q_A_B.x(), -q_A_B.y(), -q_A_B.z(), q_A_B.w());
 }
 /// ^A_B q from the JPL quaternion (x, y, z, w) whose C(q̄) carries A coordinates to B.
 template <typename T>
-Quaternion<T> from_jpl(const Vector4<T>& jpl_xyzw) {
+[[nodiscard]] Quaternion<T> from_jpl(const Vector4<T>& jpl_xyzw) {
   return Quaternion<T>(jpl_xyzw(3), -jpl_xyzw(0), -jpl_xyzw(1), -jpl_xyzw(2));
 }
 /// The JPL product a ⊗_JPL b of two JPL quaternions (x, y, z, w): equal to b ⊗ a under Hamilton's rule.
 template <typename T>
-Vector4<T> jpl_product(const Vector4<T>& a, const Vector4<T>& b) {
+[[nodiscard]] Vector4<T> jpl_product(const Vector4<T>& a, const Vector4<T>& b) {
   return to_scalar_last(from_scalar_last(b) * from_scalar_last(a));
-}
-
-/// The Eigen quaternion with the same coefficients, so that `e * v` is q ⊗ (0, v) ⊗ q*: for
-/// q = ^A_B q, `e * v_A` gives v_B (e is the coordinate map A → B, Eigen's R_BA). The active
-/// orientation of B in A is `to_eigen(active_from_frame(q))`. Mind Eigen's storage: its
-/// constructor takes (w, x, y, z) but `coeffs()` is (x, y, z, w).
-template <typename T>
-Eigen::Quaternion<T> to_eigen(const Quaternion<T>& q) {
-  return Eigen::Quaternion<T>(q.w(), q.x(), q.y(), q.z());
-}
-/// The quaternion with the coefficients of an Eigen quaternion: `from_eigen(e)` is ^A_B q when
-/// `e * v_A = v_B`; when e is B's orientation in A, use `frame_from_active(from_eigen(e))`.
-template <typename T>
-Quaternion<T> from_eigen(const Eigen::Quaternion<T>& e) {
-  return Quaternion<T>(e.w(), e.x(), e.y(), e.z());
-}
-
-/// Eigen's AngleAxis(θ, n) for "B = A turned by θ about n (in A)": the same axis and angle (as
-/// an active rotation it turns A's axes onto B's). Its quaternion is active_from_frame of ^A_B q.
-template <typename T>
-Eigen::AngleAxis<T> to_eigen(const AxisAngle<T>& aa) {
-  return Eigen::AngleAxis<T>(aa.angle, aa.axis);
-}
-/// The axis–angle of an Eigen AngleAxis that turns A into B (same axis, same angle).
-template <typename T>
-AxisAngle<T> from_eigen(const Eigen::AngleAxis<T>& aa) {
-  return {aa.axis(), aa.angle()};
 }
 
 /// scipy's `Rotation.as_quat()` of the active rotation that turns A's axes onto B's (scalar
 /// last): (−x, −y, −z, w) of ^A_B q. scipy's `as_matrix()` of it is ^B_A M = (^A_B M)ᵀ; its
 /// `as_rotvec()`, `as_mrp()` and `as_euler()` equal quatframe's.
 template <typename T>
-Vector4<T> to_scipy_quat(const Quaternion<T>& q_A_B) {
+[[nodiscard]] Vector4<T> to_scipy_quat(const Quaternion<T>& q_A_B) {
   return to_scalar_last(active_from_frame(q_A_B));
 }
 /// ^A_B q from scipy's `Rotation.from_quat([x, y, z, w])` that turns A's axes onto B's.
 template <typename T>
-Quaternion<T> from_scipy_quat(const Vector4<T>& xyzw) {
+[[nodiscard]] Quaternion<T> from_scipy_quat(const Vector4<T>& xyzw) {
   return frame_from_active(from_scalar_last(xyzw));
 }
 

@@ -27,13 +27,13 @@ class EulerSequence {
   /// Axis indices 0 = x, 1 = y, 2 = z; throws Error(unknown_sequence) for any other triple.
   constexpr EulerSequence(int first, int second, int third) : axes_{first, second, third} {
     if (!valid(first, second, third)) {
-      throw Error(ErrorCode::unknown_sequence,
+      ::quatframe::detail::raise(ErrorCode::unknown_sequence,
                   "Euler sequence must have three axes x, y, z with no two "
                   "consecutive axes equal");
     }
   }
-  /// From a name such as "zyx" or "ZXZ" (case ignored); throws Error(unknown_sequence) naming it.
-  static EulerSequence parse(std::string_view name) {
+  /// From a name such as "zyx" or "ZXZ" (case ignored), or ErrorCode::unknown_sequence.
+  [[nodiscard]] static Result<EulerSequence> try_parse(std::string_view name) noexcept {
     std::array<int, 3> a{-1, -1, -1};
     if (name.size() == 3) {
       for (int i = 0; i < 3; ++i) {
@@ -44,14 +44,21 @@ class EulerSequence {
                                                                   : -1;
       }
     }
-    if (!valid(a[0], a[1], a[2])) {
-      throw Error(ErrorCode::unknown_sequence, "unknown Euler sequence '" + std::string(name) +
-                                                   "': use one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz");
-    }
+    if (!valid(a[0], a[1], a[2])) return ErrorCode::unknown_sequence;
     return EulerSequence(a[0], a[1], a[2]);
   }
+  /// From a name such as "zyx" or "ZXZ" (case ignored); throws Error(unknown_sequence) naming it.
+  [[nodiscard]] static EulerSequence parse(std::string_view name) {
+    const Result<EulerSequence> r = try_parse(name);
+    if (!r) {
+      ::quatframe::detail::raise(ErrorCode::unknown_sequence,
+                                 "unknown Euler sequence '" + std::string(name) +
+                                     "': use one of xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz");
+    }
+    return *r;
+  }
   /// The seed's sequence: z, then y, then x.
-  static constexpr EulerSequence zyx() { return EulerSequence(2, 1, 0); }
+  [[nodiscard]] static constexpr EulerSequence zyx() { return EulerSequence(2, 1, 0); }
 
   [[nodiscard]] constexpr int axis(int i) const { return axes_[static_cast<std::size_t>(i)]; }
   [[nodiscard]] constexpr bool is_proper() const { return axes_[0] == axes_[2]; }
@@ -96,7 +103,7 @@ struct EulerAngles {
 namespace detail {
 /// Wraps an angle in [−3π, 3π] into (−π, π].
 template <typename T>
-T wrap_pi(T a) {
+[[nodiscard]] T wrap_pi(T a) {
   const T pi = T(EIGEN_PI);
   if (a > pi) a -= T(2) * pi;
   if (a <= -pi) a += T(2) * pi;
@@ -110,7 +117,7 @@ namespace detail {
 /// arguments so that every index below is a constant: the arrays live in registers, with no
 /// stores and reloads through the stack (which cost float a store-forwarding stall per call).
 template <int A, int B, int C, typename T>
-EIGEN_ALWAYS_INLINE Quaternion<T> quaternion_from_half_angles(const T& ca, const T& sa, const T& cb, const T& sb,
+[[nodiscard]] EIGEN_ALWAYS_INLINE Quaternion<T> quaternion_from_half_angles(const T& ca, const T& sa, const T& cb, const T& sb,
                                                               const T& cc, const T& sc) {
   // p = (ca + sa·e_A) ⊗ (cb + sb·e_B), A ≠ B: e_A ⊗ e_B = ±e_k, + when B follows A in x y z.
   const T pw = ca * cb;
@@ -130,7 +137,7 @@ EIGEN_ALWAYS_INLINE Quaternion<T> quaternion_from_half_angles(const T& ca, const
 
 /// quaternion_from_euler without the finiteness check (the batch kernel's inner step).
 template <typename T>
-EIGEN_ALWAYS_INLINE Quaternion<T> quaternion_from_euler_unchecked(const T* angles, EulerSequence sequence,
+[[nodiscard]] EIGEN_ALWAYS_INLINE Quaternion<T> quaternion_from_euler_unchecked(const T* angles, EulerSequence sequence,
                                                                    EulerFrame frame) {
   // The active quaternion of ^B_A M is e₀ ⊗ e₁ ⊗ e₂ (intrinsic; extrinsic: e₂ ⊗ e₁ ⊗ e₀) with
   // eᵢ = (cos αᵢ/2, sin αᵢ/2 · axisᵢ); the frame rotation ^A_B q is its conjugate. Written out
@@ -170,7 +177,7 @@ EIGEN_ALWAYS_INLINE Quaternion<T> quaternion_from_euler_unchecked(const T* angle
 /// and ^A_B M = (^B_A M)ᵀ. The seed's "zyx order (r, β, α)" is intrinsic zyx. Throws
 /// Error(non_finite) for a NaN or infinite angle.
 template <typename T>
-Quaternion<T> quaternion_from_euler(const Vector3<T>& angles, EulerSequence sequence, EulerFrame frame) {
+[[nodiscard]] Quaternion<T> quaternion_from_euler(const Vector3<T>& angles, EulerSequence sequence, EulerFrame frame) {
   detail::require_finite("Euler angles", angles(0), angles(1), angles(2));
   return detail::quaternion_from_euler_unchecked(angles.data(), sequence, frame);
 }
@@ -194,10 +201,21 @@ struct EulerPlan {
   int sign;  ///< +1 for an even permutation (x y z) of i, j, k, −1 for an odd one
 };
 
+/// An EulerPlan known at compile time (the batch kernels instantiate the block loop for each
+/// of the 24 and pick one by a switch): every index a constant, every branch on the sequence
+/// folded away, as when a caller's inlined code sees a constant sequence.
+template <int I, int J, bool Proper, bool Extrinsic>
+struct FixedEulerPlan {
+  static constexpr bool extrinsic = Extrinsic;
+  static constexpr bool proper = Proper;
+  static constexpr int i = I, j = J, k = 3 - I - J;
+  static constexpr int sign = (I - J) * (J - (3 - I - J)) * ((3 - I - J) - I) / 2;
+};
+
 /// The method's first half for the unit ^A_B q: the two half-angle pairs (a, b), (c, d) and
 /// their norms. Then atan2(b, a), atan2(d, c) and atan2(‖cd‖, ‖ab‖) are what euler_finish needs.
-template <typename T>
-EIGEN_ALWAYS_INLINE void euler_half_angles(const T& w, const T& x, const T& y, const T& z, const EulerPlan& plan,
+template <typename T, typename Plan>
+EIGEN_ALWAYS_INLINE void euler_half_angles(const T& w, const T& x, const T& y, const T& z, const Plan& plan,
                                            T (&y_out)[3], T (&x_out)[3]) {
   using std::sqrt;
   // The active quaternion is the conjugate of ^A_B q.
@@ -221,7 +239,7 @@ EIGEN_ALWAYS_INLINE void euler_half_angles(const T& w, const T& x, const T& y, c
 
 /// Where the third angle is set to 0: a half-angle term at most 2ε (the lock itself, to rounding).
 template <typename T>
-T gimbal_snap_tolerance() {
+[[nodiscard]] T gimbal_snap_tolerance() {
   using Real = typename Eigen::NumTraits<T>::Real;
   return T(Real(2) * Eigen::NumTraits<Real>::epsilon());
 }
@@ -238,8 +256,8 @@ struct LockReport {
 /// (`half` = {atan2(b, a), atan2(d, c), atan2(cd, ab)}) and the two norms (x_in[2], y_in[2] of
 /// euler_half_angles). Returns what it found about the gimbal lock (`lock_tolerance` is the
 /// report tolerance, radians).
-template <typename T>
-EIGEN_ALWAYS_INLINE LockReport<T> euler_finish(const EulerPlan& plan, const T& ab, const T& cd, const T (&half)[3],
+template <typename T, typename Plan>
+[[nodiscard]] EIGEN_ALWAYS_INLINE LockReport<T> euler_finish(const Plan& plan, const T& ab, const T& cd, const T (&half)[3],
                                                const T& lock_tolerance, T* angles) {
   const T pi = constant<T>(3.141592653589793238462643383279502884L);
   // half[2] = atan2(cd, ab) ∈ [0, π/2] is half the (unshifted) middle angle; the locks are at 0 and π/2.
@@ -278,8 +296,8 @@ EIGEN_ALWAYS_INLINE LockReport<T> euler_finish(const EulerPlan& plan, const T& a
 }
 
 /// Both halves for one quaternion (w, x, y, z): the angles into `angles`, returns the lock report.
-template <typename T>
-EIGEN_ALWAYS_INLINE LockReport<T> euler_one(const T& w, const T& x, const T& y, const T& z, const EulerPlan& plan,
+template <typename T, typename Plan>
+[[nodiscard]] EIGEN_ALWAYS_INLINE LockReport<T> euler_one(const T& w, const T& x, const T& y, const T& z, const Plan& plan,
                                    const T& lock_tolerance, T* angles) {
   T ys[3], xs[3], half[3];
   euler_half_angles(w, x, y, z, plan, ys, xs);
@@ -298,7 +316,7 @@ EIGEN_ALWAYS_INLINE LockReport<T> euler_one(const T& w, const T& x, const T& y, 
 /// Its cost is its three atan2 (libm's, here; euler_from_quaternions sends a batch's to SLEEF).
 /// `lock_tolerance` (radians) decides EulerAngles::gimbal_lock; it changes no angle.
 template <typename T>
-EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence sequence, EulerFrame frame,
+[[nodiscard]] EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence sequence, EulerFrame frame,
                                      const T& lock_tolerance = gimbal_lock_tolerance<T>()) {
   Vector3<T> out;
   const detail::LockReport<T> r = detail::euler_one(q_A_B.w(), q_A_B.x(), q_A_B.y(), q_A_B.z(),
@@ -314,7 +332,7 @@ namespace detail {
 /// lock those entries are small and keep their relative precision, so the angles keep the
 /// precision the matrix holds; the sums of entries a quaternion is made of do not.
 template <typename T>
-LockReport<T> euler_from_matrix_entries(const Matrix3<T>& m, const EulerPlan& plan, const T& lock_tolerance,
+[[nodiscard]] LockReport<T> euler_from_matrix_entries(const Matrix3<T>& m, const EulerPlan& plan, const T& lock_tolerance,
                                         T* angles) {
   using std::abs;
   using std::atan2;
@@ -379,7 +397,7 @@ LockReport<T> euler_from_matrix_entries(const Matrix3<T>& m, const EulerPlan& pl
 /// the lock, where a detour through a quaternion loses 2.5e-8). Ranges, the lock report and the
 /// third angle zeroed at the lock itself: as euler_from_quaternion.
 template <typename T>
-EulerAngles<T> euler_from_matrix(const Matrix3<T>& m, EulerSequence sequence, EulerFrame frame,
+[[nodiscard]] EulerAngles<T> euler_from_matrix(const Matrix3<T>& m, EulerSequence sequence, EulerFrame frame,
                                  const T& tol = default_tolerance<T>(),
                                  const T& lock_tolerance = gimbal_lock_tolerance<T>()) {
   check_rotation_matrix(m, tol);
@@ -391,7 +409,7 @@ EulerAngles<T> euler_from_matrix(const Matrix3<T>& m, EulerSequence sequence, Eu
 
 /// ^A_B M from Euler angles, the matrix form of quaternion_from_euler.
 template <typename T>
-Matrix3<T> matrix_from_euler(const Vector3<T>& angles, EulerSequence sequence, EulerFrame frame) {
+[[nodiscard]] Matrix3<T> matrix_from_euler(const Vector3<T>& angles, EulerSequence sequence, EulerFrame frame) {
   return matrix_from_quaternion(quaternion_from_euler(angles, sequence, frame));
 }
 

@@ -70,7 +70,7 @@ class BasicFrameGraph {
   void add_moving_frame(const std::string& name, const std::string& parent, const T& window) {
     check_new_child(name, parent);
     if (std::isnan(static_cast<double>(detail::plain_value(window)))) {
-      throw Error(ErrorCode::non_finite, "window of frame '" + name + "' is NaN");
+      ::quatframe::detail::raise(ErrorCode::non_finite, "window of frame '" + name + "' is NaN");
     }
     Node n;
     n.parent = parent;
@@ -87,7 +87,7 @@ class BasicFrameGraph {
   void add_sample(const std::string& name, const T& time, const Transform& parent_from_frame,
                   const T& tol = default_tolerance<T>()) {
     Node& n = node(name);
-    if (!n.moving) throw Error(ErrorCode::needs_time, "frame '" + name + "' is static: it takes no samples");
+    if (!n.moving) ::quatframe::detail::raise(ErrorCode::needs_time, "frame '" + name + "' is static: it takes no samples");
     detail::require_finite("sample time", time);
     const Transform t = checked(parent_from_frame, tol);
     auto it = std::lower_bound(n.samples.begin(), n.samples.end(), time,
@@ -103,20 +103,20 @@ class BasicFrameGraph {
     }
   }
 
-  bool contains(const std::string& name) const { return nodes_.count(name) != 0; }
+  [[nodiscard]] bool contains(const std::string& name) const { return nodes_.count(name) != 0; }
   /// The parent's name, empty for a root. Throws Error(unknown_frame).
-  const std::string& parent(const std::string& name) const { return node(name).parent; }
+  [[nodiscard]] const std::string& parent(const std::string& name) const { return node(name).parent; }
   /// How many samples a moving frame holds now (0 for a static frame).
-  std::size_t sample_count(const std::string& name) const { return node(name).samples.size(); }
+  [[nodiscard]] std::size_t sample_count(const std::string& name) const { return node(name).samples.size(); }
   /// The time range [first, last] of a moving frame's samples. Throws Error(out_of_range) when empty.
-  std::pair<T, T> time_range(const std::string& name) const {
+  [[nodiscard]] std::pair<T, T> time_range(const std::string& name) const {
     const Node& n = node(name);
-    if (n.samples.empty()) throw Error(ErrorCode::out_of_range, "moving frame '" + name + "' has no samples");
+    if (n.samples.empty()) ::quatframe::detail::raise(ErrorCode::out_of_range, "moving frame '" + name + "' has no samples");
     return {n.samples.front().time, n.samples.back().time};
   }
 
   /// Every frame, each tree depth first from its root, children in the order they were added.
-  std::vector<FrameInfo> frames() const {
+  [[nodiscard]] std::vector<FrameInfo> frames() const {
     std::vector<FrameInfo> out;
     for (const std::string& name : order_) {
       if (node(name).parent.empty()) list_subtree(name, out);
@@ -128,12 +128,12 @@ class BasicFrameGraph {
   /// translation = source's origin in target). Static frames only on the path; throws
   /// Error(unknown_frame), Error(disconnected) for frames in separate trees, Error(needs_time)
   /// when the path holds a moving frame.
-  Transform lookup(const std::string& target, const std::string& source) const {
+  [[nodiscard]] Transform lookup(const std::string& target, const std::string& source) const {
     return lookup_impl(target, source, nullptr, Extrapolation::refuse);
   }
   /// The same at `time`, interpolating moving frames (slerp for rotation, linear for origin)
   /// and refusing times outside their data unless `extrapolation` allows it.
-  Transform lookup(const std::string& target, const std::string& source, const T& time,
+  [[nodiscard]] Transform lookup(const std::string& target, const std::string& source, const T& time,
                    Extrapolation extrapolation = Extrapolation::refuse) const {
     detail::require_finite("lookup time", time);
     return lookup_impl(target, source, &time, extrapolation);
@@ -153,33 +153,33 @@ class BasicFrameGraph {
     T window = T(0);
   };
 
-  static Transform checked(const Transform& t, const T& tol) {
+  [[nodiscard]] static Transform checked(const Transform& t, const T& tol) {
     check_unit_quaternion(t.rotation, tol);
     detail::require_finite("origin", t.translation.x(), t.translation.y(), t.translation.z());
     return {t.rotation.normalized(), t.translation};
   }
 
   void check_new_name(const std::string& name) const {
-    if (name.empty()) throw Error(ErrorCode::unknown_frame, "a frame needs a name");
-    if (contains(name)) throw Error(ErrorCode::duplicate_frame, "frame '" + name + "' is defined twice");
+    if (name.empty()) ::quatframe::detail::raise(ErrorCode::unknown_frame, "a frame needs a name");
+    if (contains(name)) ::quatframe::detail::raise(ErrorCode::duplicate_frame, "frame '" + name + "' is defined twice");
   }
   void check_new_child(const std::string& name, const std::string& parent) const {
     check_new_name(name);
-    if (name == parent) throw Error(ErrorCode::cycle, "frame '" + name + "' cannot be its own parent");
+    if (name == parent) ::quatframe::detail::raise(ErrorCode::cycle, "frame '" + name + "' cannot be its own parent");
     if (!contains(parent)) {
-      throw Error(ErrorCode::unknown_frame, "parent '" + parent + "' of frame '" + name + "' is not defined");
+      ::quatframe::detail::raise(ErrorCode::unknown_frame, "parent '" + parent + "' of frame '" + name + "' is not defined");
     }
   }
 
-  const Node& node(const std::string& name) const {
+  [[nodiscard]] const Node& node(const std::string& name) const {
     const auto it = nodes_.find(name);
-    if (it == nodes_.end()) throw Error(ErrorCode::unknown_frame, "unknown frame '" + name + "'" + known_names());
+    if (it == nodes_.end()) ::quatframe::detail::raise(ErrorCode::unknown_frame, "unknown frame '" + name + "'" + known_names());
     return it->second;
   }
   Node& node(const std::string& name) {
     return const_cast<Node&>(static_cast<const BasicFrameGraph&>(*this).node(name));
   }
-  std::string known_names() const {
+  [[nodiscard]] std::string known_names() const {
     if (order_.empty()) return " (the graph is empty)";
     std::string out = " (known:";
     for (std::size_t i = 0; i < order_.size() && i < 12; ++i) out += " " + order_[i];
@@ -195,17 +195,17 @@ class BasicFrameGraph {
   }
 
   /// parent_from_frame of one edge, at a time if it moves.
-  Transform edge(const std::string& name, const Node& n, const T* time, Extrapolation extrapolation) const {
+  [[nodiscard]] Transform edge(const std::string& name, const Node& n, const T* time, Extrapolation extrapolation) const {
     if (!n.moving) return n.fixed;
     if (time == nullptr) {
-      throw Error(ErrorCode::needs_time, "frame '" + name + "' moves: the lookup needs a time");
+      ::quatframe::detail::raise(ErrorCode::needs_time, "frame '" + name + "' moves: the lookup needs a time");
     }
-    if (n.samples.empty()) throw Error(ErrorCode::out_of_range, "moving frame '" + name + "' has no samples");
+    if (n.samples.empty()) ::quatframe::detail::raise(ErrorCode::out_of_range, "moving frame '" + name + "' has no samples");
     const T t = *time;
     const T first = n.samples.front().time, last = n.samples.back().time;
     const bool outside = t < first || t > last;
     if (outside && extrapolation == Extrapolation::refuse) {
-      throw Error(ErrorCode::out_of_range, "time " + detail::str(t) + " is outside the data of frame '" + name +
+      ::quatframe::detail::raise(ErrorCode::out_of_range, "time " + detail::str(t) + " is outside the data of frame '" + name +
                                                "': [" + detail::str(first) + ", " + detail::str(last) + "]");
     }
     if (n.samples.size() == 1) return n.samples.front().pose;
@@ -223,7 +223,7 @@ class BasicFrameGraph {
   }
 
   /// ancestor_from_frame along the chain from `name` up to (not including) `ancestor`.
-  Transform up_to(const std::string& name, const std::string& ancestor, const T* time, Extrapolation ex) const {
+  [[nodiscard]] Transform up_to(const std::string& name, const std::string& ancestor, const T* time, Extrapolation ex) const {
     Transform acc = Transform::identity();
     std::string cur = name;
     while (cur != ancestor) {
@@ -234,7 +234,7 @@ class BasicFrameGraph {
     return acc;
   }
 
-  Transform lookup_impl(const std::string& target, const std::string& source, const T* time, Extrapolation ex) const {
+  [[nodiscard]] Transform lookup_impl(const std::string& target, const std::string& source, const T* time, Extrapolation ex) const {
     // Lowest common ancestor: walk the deeper one up until the two meet.
     std::string a = source, b = target;
     while (node(a).depth > node(b).depth) a = node(a).parent;
@@ -243,7 +243,7 @@ class BasicFrameGraph {
       const std::string& pa = node(a).parent;
       const std::string& pb = node(b).parent;
       if (pa.empty() || pb.empty()) {
-        throw Error(ErrorCode::disconnected, "frames '" + source + "' and '" + target +
+        ::quatframe::detail::raise(ErrorCode::disconnected, "frames '" + source + "' and '" + target +
                                                  "' are in separate trees (roots '" + root_of(source) + "' and '" +
                                                  root_of(target) + "')");
       }
@@ -255,7 +255,7 @@ class BasicFrameGraph {
     return lca_from_target.inverse() * lca_from_source;
   }
 
-  std::string root_of(std::string name) const {
+  [[nodiscard]] std::string root_of(std::string name) const {
     while (!node(name).parent.empty()) name = node(name).parent;
     return name;
   }

@@ -54,66 +54,119 @@ class FrameRotation {
   FrameRotation(const FrameRotation<OtherTo, OtherFrom, U>&) {  // NOLINT(google-explicit-constructor): refuses
     detail::refuse_other_frames<To, From, T, OtherTo, OtherFrom, U>();
   }
-  static FrameRotation identity() { return FrameRotation(); }
+  [[nodiscard]] static FrameRotation identity() { return FrameRotation(); }
 
   /// From ^From_To q (scalar first). Throws per check_unit_quaternion (NaN/Inf, zero, norm
   /// off 1 by more than tol), then normalises.
-  static FrameRotation from_quaternion(const Quaternion<T>& q_From_To, const T& tol = default_tolerance<T>()) {
+  [[nodiscard]] static FrameRotation from_quaternion(const Quaternion<T>& q_From_To, const T& tol = default_tolerance<T>()) {
     check_unit_quaternion(q_From_To, tol);
     return FrameRotation(q_From_To.normalized());
   }
   /// From ^From_To M. Throws per check_rotation_matrix (NaN/Inf, not orthonormal, reflection).
-  static FrameRotation from_matrix(const Matrix3<T>& M_From_To, const T& tol = default_tolerance<T>()) {
+  [[nodiscard]] static FrameRotation from_matrix(const Matrix3<T>& M_From_To, const T& tol = default_tolerance<T>()) {
     return FrameRotation(quaternion_from_matrix(M_From_To, tol));
   }
   /// To is From turned by `angle` (radians) about the unit `axis_in_From`: the seed's ①.
   /// Throws per check_unit_axis, or for a NaN/Inf angle.
-  static FrameRotation from_axis_angle(const Vector3<T>& axis_in_From, const T& angle,
+  [[nodiscard]] static FrameRotation from_axis_angle(const Vector3<T>& axis_in_From, const T& angle,
                                        const T& tol = default_tolerance<T>()) {
     return FrameRotation(quaternion_from_axis_angle(axis_in_From, angle, tol));
   }
   /// To is From turned by ‖r‖ radians about r/‖r‖, r given in From. Throws for NaN/Inf.
-  static FrameRotation from_rotation_vector(const Vector3<T>& r_in_From) {
+  [[nodiscard]] static FrameRotation from_rotation_vector(const Vector3<T>& r_in_From) {
     return FrameRotation(quaternion_from_rotation_vector(r_in_From));
   }
   /// To is From turned by the Euler angles (radians) of `sequence`, intrinsic or extrinsic;
   /// see quaternion_from_euler. Throws for NaN/Inf.
-  static FrameRotation from_euler(const Vector3<T>& angles, EulerSequence sequence, EulerFrame frame) {
+  [[nodiscard]] static FrameRotation from_euler(const Vector3<T>& angles, EulerSequence sequence, EulerFrame frame) {
     return FrameRotation(quaternion_from_euler(angles, sequence, frame));
   }
 
   /// To is From turned about n by θ, from modified Rodrigues parameters tan(θ/4)·n (n in From).
-  static FrameRotation from_mrp(const Vector3<T>& p_in_From) { return FrameRotation(quaternion_from_mrp(p_in_From)); }
+  [[nodiscard]] static FrameRotation from_mrp(const Vector3<T>& p_in_From) { return FrameRotation(quaternion_from_mrp(p_in_From)); }
   /// To is From turned about n by θ, from the Gibbs vector tan(θ/2)·n (n in From).
-  static FrameRotation from_gibbs(const Vector3<T>& g_in_From) {
+  [[nodiscard]] static FrameRotation from_gibbs(const Vector3<T>& g_in_From) {
     return FrameRotation(quaternion_from_gibbs(g_in_From));
   }
   /// A uniformly random rotation from the caller's generator (Shoemake); see random_rotation.
   template <typename Generator>
-  static FrameRotation random(Generator& generator) {
+  [[nodiscard]] static FrameRotation random(Generator& generator) {
     return FrameRotation(random_rotation<T>(generator).normalized());
   }
 
+  // The non-throwing forms: the same validation and the same rotation, or the ErrorCode that the
+  // throwing form would have thrown. For real-time loops and -fno-exceptions builds.
+
+  [[nodiscard]] static Result<FrameRotation> try_from_quaternion(
+      const Quaternion<T>& q_From_To, const T& tol = default_tolerance<T>()) noexcept(std::is_floating_point_v<T>) {
+    if (const auto problem = unit_quaternion_problem(q_From_To, tol)) return *problem;
+    using std::sqrt;
+    const T n = sqrt(q_From_To.squared_norm());
+    return FrameRotation(Quaternion<T>(q_From_To.w() / n, q_From_To.x() / n, q_From_To.y() / n, q_From_To.z() / n));
+  }
+  [[nodiscard]] static Result<FrameRotation> try_from_matrix(const Matrix3<T>& M_From_To,
+                                                             const T& tol = default_tolerance<T>()) noexcept(
+      std::is_floating_point_v<T>) {
+    if (const auto problem = rotation_matrix_problem(M_From_To, tol)) return *problem;
+    return FrameRotation(detail::quaternion_from_valid_matrix(M_From_To));
+  }
+  [[nodiscard]] static Result<FrameRotation> try_from_axis_angle(const Vector3<T>& axis_in_From, const T& angle,
+                                                                 const T& tol = default_tolerance<T>()) noexcept(
+      std::is_floating_point_v<T>) {
+    if (const auto problem = unit_axis_problem(axis_in_From, tol)) return *problem;
+    if (!detail::is_finite(angle)) return ErrorCode::non_finite;
+    return FrameRotation(quaternion_from_axis_angle(axis_in_From, angle, tol));  // valid: does not throw
+  }
+  [[nodiscard]] static Result<FrameRotation> try_from_rotation_vector(const Vector3<T>& r_in_From) noexcept(
+      std::is_floating_point_v<T>) {
+    if (!detail::all_finite(r_in_From) || !detail::is_finite(T(detail::fast_norm(r_in_From)))) {
+      return ErrorCode::non_finite;
+    }
+    return FrameRotation(quaternion_from_rotation_vector(r_in_From));
+  }
+  [[nodiscard]] static Result<FrameRotation> try_from_euler(const Vector3<T>& angles, EulerSequence sequence,
+                                                            EulerFrame frame) noexcept(std::is_floating_point_v<T>) {
+    if (!detail::all_finite(angles)) return ErrorCode::non_finite;
+    return FrameRotation(detail::quaternion_from_euler_unchecked(angles.data(), sequence, frame));
+  }
+  [[nodiscard]] static Result<FrameRotation> try_from_mrp(const Vector3<T>& p_in_From) noexcept(
+      std::is_floating_point_v<T>) {
+    if (!detail::all_finite(p_in_From)) return ErrorCode::non_finite;
+    return FrameRotation(quaternion_from_mrp(p_in_From));
+  }
+  [[nodiscard]] static Result<FrameRotation> try_from_gibbs(const Vector3<T>& g_in_From) noexcept(
+      std::is_floating_point_v<T>) {
+    if (!detail::all_finite(g_in_From)) return ErrorCode::non_finite;
+    return FrameRotation(quaternion_from_gibbs(g_in_From));
+  }
+  /// The Gibbs vector, or ErrorCode::singular for a half turn (where to_gibbs throws).
+  [[nodiscard]] Result<Vector3<T>> try_to_gibbs() const noexcept(std::is_floating_point_v<T>) {
+    const Quaternion<T> q = canonical(q_);
+    const Vector3<T> g = (T(-1) / q.w()) * q.vec();
+    if (q.w() == T(0) || !detail::all_finite(g)) return ErrorCode::singular;
+    return g;
+  }
+
   /// ^From_To q, unit, with the sign it was built with (see canonical()).
-  const Quaternion<T>& quaternion() const { return q_; }
+  [[nodiscard]] const Quaternion<T>& quaternion() const { return q_; }
   /// ^From_To M: ^To v = M · ^From v; its columns are From's axes written in To.
-  Matrix3<T> matrix() const { return matrix_from_quaternion(q_); }
+  [[nodiscard]] Matrix3<T> matrix() const { return matrix_from_quaternion(q_); }
   /// Euler angles that turn From into To; see euler_from_quaternion for ranges and gimbal lock.
-  EulerAngles<T> to_euler(EulerSequence sequence, EulerFrame frame) const {
+  [[nodiscard]] EulerAngles<T> to_euler(EulerSequence sequence, EulerFrame frame) const {
     return euler_from_quaternion(q_, sequence, frame);
   }
   /// The axis (in From) and angle in [0, π] that turn From into To.
-  AxisAngle<T> to_axis_angle() const { return axis_angle_from_quaternion(q_); }
+  [[nodiscard]] AxisAngle<T> to_axis_angle() const { return axis_angle_from_quaternion(q_); }
   /// The rotation vector (in From), norm in [0, π], that turns From into To.
-  Vector3<T> to_rotation_vector() const { return rotation_vector_from_quaternion(q_); }
+  [[nodiscard]] Vector3<T> to_rotation_vector() const { return rotation_vector_from_quaternion(q_); }
 
   /// Modified Rodrigues parameters tan(θ/4)·n, ‖·‖ ≤ 1.
-  Vector3<T> to_mrp() const { return mrp_from_quaternion(q_); }
+  [[nodiscard]] Vector3<T> to_mrp() const { return mrp_from_quaternion(q_); }
   /// Gibbs vector tan(θ/2)·n; throws Error(singular) for a half turn.
-  Vector3<T> to_gibbs() const { return gibbs_from_quaternion(q_); }
+  [[nodiscard]] Vector3<T> to_gibbs() const { return gibbs_from_quaternion(q_); }
 
   /// ^To_From q = (^From_To q)*.
-  FrameRotation<From, To, T> inverse() const {
+  [[nodiscard]] FrameRotation<From, To, T> inverse() const {
     return FrameRotation<From, To, T>::from_unit_quaternion_unchecked(q_.conjugate());
   }
 
@@ -122,7 +175,7 @@ class FrameRotation {
   /// the class invariant through any number of compositions (a million in float: unit to a few
   /// ε; without it 1000 products of a 0.1 rad float rotation drift 9e-6 off).
   template <typename RhsTo, typename RhsFrom>
-  FrameRotation<To, RhsFrom, T> operator*(const FrameRotation<RhsTo, RhsFrom, T>& rhs) const {
+  [[nodiscard]] FrameRotation<To, RhsFrom, T> operator*(const FrameRotation<RhsTo, RhsFrom, T>& rhs) const {
     static_assert(std::is_same_v<From, RhsTo>,
                   "quatframe: frames do not chain: in FrameRotation<C, B> * FrameRotation<B, A> the left "
                   "side's From frame must be the right side's To frame");
@@ -147,13 +200,13 @@ class FrameRotation {
 
   /// The same rotation in another scalar type.
   template <typename U>
-  FrameRotation<To, From, U> cast() const {
+  [[nodiscard]] FrameRotation<To, From, U> cast() const {
     return FrameRotation<To, From, U>::from_unit_quaternion_unchecked(q_.template cast<U>());
   }
 
   /// For code that already holds a unit ^From_To q (a hot path): no check at all. A non-unit
   /// q breaks the class invariant and every result after it.
-  static FrameRotation from_unit_quaternion_unchecked(const Quaternion<T>& q_From_To) {
+  [[nodiscard]] static FrameRotation from_unit_quaternion_unchecked(const Quaternion<T>& q_From_To) {
     return FrameRotation(q_From_To);
   }
 
@@ -164,13 +217,13 @@ class FrameRotation {
 
 /// The geodesic angle in [0, π] between two rotations of the same frames.
 template <typename To, typename From, typename T>
-T angular_distance(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b) {
+[[nodiscard]] T angular_distance(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b) {
   return angular_distance(a.quaternion(), b.quaternion());
 }
 
 /// True when a and b are the same rotation within `angle_tolerance` radians (geodesic angle).
 template <typename To, typename From, typename T>
-bool is_approx(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b, const T& angle_tolerance) {
+[[nodiscard]] bool is_approx(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b, const T& angle_tolerance) {
   return angular_distance(a, b) <= angle_tolerance;
 }
 

@@ -48,9 +48,9 @@ class FrameFileError : public Error {
         file_(file),
         line_(line),
         key_(key) {}
-  const std::string& file() const { return file_; }
-  std::size_t line() const { return line_; }
-  const std::string& key() const { return key_; }
+  [[nodiscard]] const std::string& file() const { return file_; }
+  [[nodiscard]] std::size_t line() const { return line_; }
+  [[nodiscard]] const std::string& key() const { return key_; }
 
  private:
   std::string file_;
@@ -194,7 +194,7 @@ class FramesFileReader {
   }
 
   /// A number, as T. Integers are taken exactly; floats as toml++ parsed them (to double).
-  T number(const toml::node& node, const std::string& key) const {
+  [[nodiscard]] T number(const toml::node& node, const std::string& key) const {
     if (const auto i = node.as_integer()) return T(i->get());
     const std::optional<double> v = node.value<double>();
     if (!v || !node.is_number()) fail(node, key, "must be a number");
@@ -202,7 +202,7 @@ class FramesFileReader {
     return T(*v);
   }
 
-  std::vector<T> numbers(const toml::node& node, const std::string& key, std::size_t count) const {
+  [[nodiscard]] std::vector<T> numbers(const toml::node& node, const std::string& key, std::size_t count) const {
     const toml::array* a = node.as_array();
     if (a == nullptr) fail(node, key, "must be an array of " + std::to_string(count) + " numbers");
     if (a->size() != count) {
@@ -214,7 +214,7 @@ class FramesFileReader {
   }
 
   /// The pose (parent_from_frame) described by a frame's or a sample's keys.
-  RigidTransform<T> read_pose(const toml::table& t, const std::string& key) const {
+  [[nodiscard]] RigidTransform<T> read_pose(const toml::table& t, const std::string& key) const {
     const T pi = T(EIGEN_PI);
     int forms = 0;
     Quaternion<T> q_parent_frame;  // ^parent_frame q
@@ -279,7 +279,7 @@ class FramesFileReader {
     return {q_parent_frame.conjugate(), origin};
   }
 
-  Quaternion<T> read_euler(const toml::node& node, const std::string& key, const T& pi) const {
+  [[nodiscard]] Quaternion<T> read_euler(const toml::node& node, const std::string& key, const T& pi) const {
     const toml::table* e = node.as_table();
     if (e == nullptr) fail(node, key, "must be a table { seq = \"zyx\", kind = \"intrinsic\", angles_deg = [..] }");
     check_keys(*e, key, {"seq", "kind", "angles_deg", "angles_rad"});
@@ -314,13 +314,13 @@ class FramesFileReader {
 /// Parses frames-file text into a graph of scalar T (double unless asked); `file_name` appears
 /// in error messages. Throws FrameFileError.
 template <typename T = double>
-BasicFrameGraph<T> parse_frames(std::string_view text, const std::string& file_name = "<frames>") {
+[[nodiscard]] BasicFrameGraph<T> parse_frames(std::string_view text, const std::string& file_name = "<frames>") {
   return detail::FramesFileReader<T>(file_name).read(text);
 }
 
 /// Reads and parses a frames file. Throws FrameFileError (unreadable file: line 0).
 template <typename T = double>
-BasicFrameGraph<T> load_frames_file(const std::string& path) {
+[[nodiscard]] BasicFrameGraph<T> load_frames_file(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) throw FrameFileError(ErrorCode::bad_file, path, 0, "", "cannot open the file");
   std::string text;

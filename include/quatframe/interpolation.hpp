@@ -17,7 +17,7 @@ namespace quatframe {
 /// (nearly equal after the sign flip). s outside [0, 1] extrapolates along the same geodesic.
 /// Inputs are not checked; the result is unit to a few ε.
 template <typename T>
-Quaternion<T> slerp(const Quaternion<T>& q0, const Quaternion<T>& q1, const T& s) {
+[[nodiscard]] Quaternion<T> slerp(const Quaternion<T>& q0, const Quaternion<T>& q1, const T& s) {
   using std::atan;
   using std::sin;
   using std::sqrt;
@@ -44,7 +44,7 @@ Quaternion<T> slerp(const Quaternion<T>& q0, const Quaternion<T>& q1, const T& s
 /// than slerp and the same path, but not at constant rate. Throws Error(zero_norm) only if the
 /// blend vanishes, which the shorter arc rules out for unit inputs.
 template <typename T>
-Quaternion<T> nlerp(const Quaternion<T>& q0, const Quaternion<T>& q1, const T& s) {
+[[nodiscard]] Quaternion<T> nlerp(const Quaternion<T>& q0, const Quaternion<T>& q1, const T& s) {
   const T dot = q0.w() * q1.w() + q0.x() * q1.x() + q0.y() * q1.y() + q0.z() * q1.z();
   const Quaternion<T> target = dot < T(0) ? -q1 : q1;
   return ((T(1) - s) * q0 + s * target).normalized();

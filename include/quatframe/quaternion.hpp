@@ -6,7 +6,6 @@
 #include <limits>
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>  // cross products
 
 #include "detail/scalar.hpp"
 #include "error.hpp"
@@ -32,43 +31,43 @@ class Quaternion {
   /// (w, v): scalar part w, vector part v.
   Quaternion(T w, const Vector3<T>& v) : w_(w), x_(v.x()), y_(v.y()), z_(v.z()) {}
 
-  static Quaternion identity() { return Quaternion(); }
+  [[nodiscard]] static Quaternion identity() { return Quaternion(); }
   /// The pure quaternion (0, v) that stands for a 3-vector in q ⊗ (0, v) ⊗ q*.
-  static Quaternion pure(const Vector3<T>& v) { return Quaternion(T(0), v); }
+  [[nodiscard]] static Quaternion pure(const Vector3<T>& v) { return Quaternion(T(0), v); }
   /// From the four coefficients in the order (w, x, y, z).
-  static Quaternion from_wxyz(const Vector4<T>& wxyz) { return Quaternion(wxyz(0), wxyz(1), wxyz(2), wxyz(3)); }
+  [[nodiscard]] static Quaternion from_wxyz(const Vector4<T>& wxyz) { return Quaternion(wxyz(0), wxyz(1), wxyz(2), wxyz(3)); }
 
-  const T& w() const { return w_; }
-  const T& x() const { return x_; }
-  const T& y() const { return y_; }
-  const T& z() const { return z_; }
+  [[nodiscard]] const T& w() const { return w_; }
+  [[nodiscard]] const T& x() const { return x_; }
+  [[nodiscard]] const T& y() const { return y_; }
+  [[nodiscard]] const T& z() const { return z_; }
   T& w() { return w_; }
   T& x() { return x_; }
   T& y() { return y_; }
   T& z() { return z_; }
 
   /// The vector part (x, y, z).
-  Vector3<T> vec() const { return Vector3<T>(x_, y_, z_); }
+  [[nodiscard]] Vector3<T> vec() const { return Vector3<T>(x_, y_, z_); }
   /// The four coefficients in the order (w, x, y, z).
-  Vector4<T> wxyz() const { return Vector4<T>(w_, x_, y_, z_); }
+  [[nodiscard]] Vector4<T> wxyz() const { return Vector4<T>(w_, x_, y_, z_); }
 
-  T squared_norm() const { return w_ * w_ + x_ * x_ + y_ * y_ + z_ * z_; }
-  T norm() const {
+  [[nodiscard]] T squared_norm() const { return w_ * w_ + x_ * x_ + y_ * y_ + z_ * z_; }
+  [[nodiscard]] T norm() const {
     using std::sqrt;
     return sqrt(squared_norm());
   }
 
   /// q* = (w, −x, −y, −z).
-  Quaternion conjugate() const { return Quaternion(w_, -x_, -y_, -z_); }
+  [[nodiscard]] Quaternion conjugate() const { return Quaternion(w_, -x_, -y_, -z_); }
 
   /// q⁻¹ = q* / ‖q‖². Throws Error(zero_norm) for a zero quaternion, Error(non_finite) for NaN/Inf.
-  Quaternion inverse() const {
+  [[nodiscard]] Quaternion inverse() const {
     const T n2 = checked_squared_norm("quaternion to invert");
     return Quaternion(w_ / n2, -x_ / n2, -y_ / n2, -z_ / n2);
   }
 
   /// q / ‖q‖. Throws Error(zero_norm) for a zero quaternion, Error(non_finite) for NaN/Inf.
-  Quaternion normalized() const {
+  [[nodiscard]] Quaternion normalized() const {
     using std::sqrt;
     const T n = sqrt(checked_squared_norm("quaternion to normalise"));
     return Quaternion(w_ / n, x_ / n, y_ / n, z_ / n);
@@ -77,7 +76,7 @@ class Quaternion {
   void normalize() { *this = normalized(); }
 
   template <typename U>
-  Quaternion<U> cast() const {
+  [[nodiscard]] Quaternion<U> cast() const {
     return Quaternion<U>(static_cast<U>(w_), static_cast<U>(x_), static_cast<U>(y_), static_cast<U>(z_));
   }
 
@@ -92,11 +91,11 @@ class Quaternion {
   }
 
  private:
-  T checked_squared_norm(const char* what) const {
+  [[nodiscard]] T checked_squared_norm(const char* what) const {
     detail::require_finite(what, w_, x_, y_, z_);
     const T n2 = squared_norm();
     if (!(n2 > T(0))) {
-      throw Error(ErrorCode::zero_norm, std::string(what) + " is zero: it has no inverse and no direction");
+      ::quatframe::detail::raise(ErrorCode::zero_norm, std::string(what) + " is zero: it has no inverse and no direction");
     }
     return n2;
   }
@@ -108,7 +107,7 @@ class Quaternion {
 /// [a1b1 − a2b2 − a3b3 − a4b4, a1b2 + a2b1 + a3b4 − a4b3, a1b3 − a2b4 + a3b1 + a4b2,
 ///  a1b4 + a2b3 − a3b2 + a4b1]. Not commutative; i·j = k.
 template <typename T>
-Quaternion<T> operator*(const Quaternion<T>& a, const Quaternion<T>& b) {
+[[nodiscard]] Quaternion<T> operator*(const Quaternion<T>& a, const Quaternion<T>& b) {
   return Quaternion<T>(a.w() * b.w() - a.x() * b.x() - a.y() * b.y() - a.z() * b.z(),
                        a.w() * b.x() + a.x() * b.w() + a.y() * b.z() - a.z() * b.y(),
                        a.w() * b.y() - a.x() * b.z() + a.y() * b.w() + a.z() * b.x(),
@@ -116,19 +115,19 @@ Quaternion<T> operator*(const Quaternion<T>& a, const Quaternion<T>& b) {
 }
 
 template <typename T>
-Quaternion<T> operator+(Quaternion<T> a, const Quaternion<T>& b) {
+[[nodiscard]] Quaternion<T> operator+(Quaternion<T> a, const Quaternion<T>& b) {
   return a += b;
 }
 template <typename T>
-Quaternion<T> operator-(Quaternion<T> a, const Quaternion<T>& b) {
+[[nodiscard]] Quaternion<T> operator-(Quaternion<T> a, const Quaternion<T>& b) {
   return a -= b;
 }
 template <typename T>
-Quaternion<T> operator*(const T& s, const Quaternion<T>& q) {
+[[nodiscard]] Quaternion<T> operator*(const T& s, const Quaternion<T>& q) {
   return Quaternion<T>(s * q.w(), s * q.x(), s * q.y(), s * q.z());
 }
 template <typename T>
-Quaternion<T> operator*(const Quaternion<T>& q, const T& s) {
+[[nodiscard]] Quaternion<T> operator*(const Quaternion<T>& q, const T& s) {
   return s * q;
 }
 
@@ -147,7 +146,7 @@ namespace detail {
 /// neither overflow nor go subnormal (about 1e-150 to 1e150 in double), else scaled by it first,
 /// so that components of 1e-161 or 1e231 keep full precision.
 template <typename T, int N>
-T safe_norm(const Eigen::Matrix<T, N, 1>& v) {
+[[nodiscard]] T safe_norm(const Eigen::Matrix<T, N, 1>& v) {
   using std::sqrt;
   using Real = typename Eigen::NumTraits<T>::Real;
   static const Real lo = Real(4) * sqrt((std::numeric_limits<Real>::min)() / Eigen::NumTraits<Real>::epsilon());
@@ -162,7 +161,7 @@ T safe_norm(const Eigen::Matrix<T, N, 1>& v) {
 /// Whether a sum of squares s can be square-rooted as it is: it neither overflowed nor lost more
 /// than ε relatively to underflowed terms (s > min/ε). Otherwise safe_norm rescales.
 template <typename T>
-bool plain_square_sum(const T& s) {
+[[nodiscard]] bool plain_square_sum(const T& s) {
   using Real = base_real_t<T>;
   return s > T((std::numeric_limits<Real>::min)() / std::numeric_limits<Real>::epsilon()) &&
          s <= T((std::numeric_limits<Real>::max)());
@@ -170,7 +169,7 @@ bool plain_square_sum(const T& s) {
 
 /// ‖v‖: the plain square root of v·v where that is exact to rounding, else safe_norm.
 template <typename T, int N>
-T fast_norm(const Eigen::Matrix<T, N, 1>& v) {
+[[nodiscard]] T fast_norm(const Eigen::Matrix<T, N, 1>& v) {
   using std::sqrt;
   const T s = v.squaredNorm();
   return plain_square_sum(s) ? sqrt(s) : safe_norm(v);
@@ -179,7 +178,7 @@ T fast_norm(const Eigen::Matrix<T, N, 1>& v) {
 /// v/‖v‖ for a non-zero v, accurate even when ‖v‖ itself would be subnormal (v is first scaled by
 /// its largest component, so the division never uses an imprecise tiny norm).
 template <typename T, int N>
-Eigen::Matrix<T, N, 1> unit_direction(const Eigen::Matrix<T, N, 1>& v) {
+[[nodiscard]] Eigen::Matrix<T, N, 1> unit_direction(const Eigen::Matrix<T, N, 1>& v) {
   using std::sqrt;
   const Eigen::Matrix<T, N, 1> scaled = v / v.cwiseAbs().maxCoeff();
   return scaled / sqrt(scaled.squaredNorm());
@@ -188,7 +187,7 @@ Eigen::Matrix<T, N, 1> unit_direction(const Eigen::Matrix<T, N, 1>& v) {
 /// sin(t)/t from t and sin t, accurate at and near t = 0 (Taylor series below t² ≤ √ε, where its
 /// error is < ε²), for callers that have sin t already (from sin_cos, with cos t).
 template <typename T>
-T sinc_given(const T& t, const T& sin_t) {
+[[nodiscard]] T sinc_given(const T& t, const T& sin_t) {
   using std::sqrt;
   const T t2 = t * t;
   if (t2 <= constant<T>(sqrt(base_epsilon<T>()))) {
@@ -199,7 +198,7 @@ T sinc_given(const T& t, const T& sin_t) {
 
 /// sin(t)/t, accurate at and near t = 0 (see sinc_given).
 template <typename T>
-T sinc(const T& t) {
+[[nodiscard]] T sinc(const T& t) {
   using std::sin;
   return sinc_given(t, T(sin(t)));
 }
@@ -207,7 +206,7 @@ T sinc(const T& t) {
 
 /// The quaternion exponential exp(w, v) = e^w · (cos‖v‖, sin‖v‖ · v/‖v‖); exact at v = 0.
 template <typename T>
-Quaternion<T> exp(const Quaternion<T>& q) {
+[[nodiscard]] Quaternion<T> exp(const Quaternion<T>& q) {
   using std::cos;
   using std::exp;
   using std::sin;
@@ -225,7 +224,7 @@ Quaternion<T> exp(const Quaternion<T>& q) {
 /// Exact over the whole double range: ‖q‖ and ‖v‖ are rescaled when their squares would
 /// underflow or overflow (log of (1e-200, 0, 0, 0) is ln 1e-200, not an error).
 template <typename T>
-Quaternion<T> log(const Quaternion<T>& q) {
+[[nodiscard]] Quaternion<T> log(const Quaternion<T>& q) {
   using std::atan2;
   using std::log;
   detail::require_finite("quaternion for log", q.w(), q.x(), q.y(), q.z());
@@ -236,7 +235,7 @@ Quaternion<T> log(const Quaternion<T>& q) {
   } else {
     const T n = detail::safe_norm(q.wxyz());
     if (!(n > T(0))) {
-      throw Error(ErrorCode::zero_norm, "quaternion for log is zero: log 0 is undefined");
+      ::quatframe::detail::raise(ErrorCode::zero_norm, "quaternion for log is zero: log 0 is undefined");
     }
     log_norm = log(n);
   }

@@ -1,25 +1,10 @@
-// quatframe: umbrella header (all but the frames-file loader, <quatframe/frames_file.hpp>, which
-// needs toml++ through the quatframe::frames_file target). Conventions: docs/conventions.md.
+// quatframe: everything but the frames-file loader. The core (core.hpp), the estimation parts
+// (estimation.hpp) and the batch functions (batch.hpp, whose float and double forms are in the
+// compiled component quatframe::batch: link it to call them). For a lighter translation unit
+// include core.hpp alone; for TOML frames files, frames_file.hpp (quatframe::frames_file).
 #pragma once
 
-#include "alignment.hpp"
-#include "attitude.hpp"
-#include "averaging.hpp"
-#include "axis_angle.hpp"
 #include "batch.hpp"
-#include "conventions.hpp"
-#include "distance.hpp"
-#include "error.hpp"
-#include "euler.hpp"
-#include "frame_graph.hpp"
-#include "frame_rotation.hpp"
-#include "interpolation.hpp"
-#include "matrix.hpp"
-#include "quaternion.hpp"
-#include "random.hpp"
-#include "rodrigues.hpp"
-#include "so3.hpp"
-#include "spline.hpp"
-#include "tolerance.hpp"
-#include "transform.hpp"
-#include "unit_quaternion.hpp"
+#include "core.hpp"
+#include "eigen_interop.hpp"
+#include "estimation.hpp"

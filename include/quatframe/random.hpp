@@ -13,7 +13,7 @@ namespace quatframe {
 /// uniform in [0, 1), q = (√(1−u1) sin 2πu2, √(1−u1) cos 2πu2, √u1 sin 2πu3, √u1 cos 2πu3).
 /// The same seeded generator gives the same sequence. The sign of w is free (not canonical).
 template <typename T = double, typename Generator>
-Quaternion<T> random_rotation(Generator& generator) {
+[[nodiscard]] Quaternion<T> random_rotation(Generator& generator) {
   using std::cos;
   using std::sin;
   using std::sqrt;

@@ -15,7 +15,7 @@ namespace quatframe {
 /// θ ∈ [0, π] so that ‖p‖ ≤ 1 (the canonical quaternion; its shadow set −p/‖p‖² is the same
 /// rotation). Computed as −v/(1 + w) for the canonical q = (w, v): no cancellation anywhere.
 template <typename T>
-Vector3<T> mrp_from_quaternion(const Quaternion<T>& q_in) {
+[[nodiscard]] Vector3<T> mrp_from_quaternion(const Quaternion<T>& q_in) {
   const Quaternion<T> q = canonical(q_in);
   return (T(-1) / (T(1) + q.w())) * q.vec();
 }
@@ -23,7 +23,7 @@ Vector3<T> mrp_from_quaternion(const Quaternion<T>& q_in) {
 /// ^A_B q from modified Rodrigues parameters p (any finite p; ‖p‖ > 1 is the shadow set):
 /// ((1 − ‖p‖²), −2p) / (1 + ‖p‖²). Throws Error(non_finite) for NaN/Inf.
 template <typename T>
-Quaternion<T> quaternion_from_mrp(const Vector3<T>& p_in) {
+[[nodiscard]] Quaternion<T> quaternion_from_mrp(const Vector3<T>& p_in) {
   detail::require_finite("modified Rodrigues parameters", p_in.x(), p_in.y(), p_in.z());
   Vector3<T> p = p_in;
   const T s = p.cwiseAbs().maxCoeff();
@@ -41,14 +41,14 @@ Quaternion<T> quaternion_from_mrp(const Vector3<T>& p_in) {
 /// half turn: when w is 0, or so small that g overflows, this throws Error(singular) —
 /// "Gibbs vector is infinite for a 180° turn" — rather than returning Inf.
 template <typename T>
-Vector3<T> gibbs_from_quaternion(const Quaternion<T>& q_in) {
+[[nodiscard]] Vector3<T> gibbs_from_quaternion(const Quaternion<T>& q_in) {
   const Quaternion<T> q = canonical(q_in);
   if (q.w() == T(0)) {
-    throw Error(ErrorCode::singular, "Gibbs vector is infinite for a 180° turn (w = 0)");
+    ::quatframe::detail::raise(ErrorCode::singular, "Gibbs vector is infinite for a 180° turn (w = 0)");
   }
   Vector3<T> g = (T(-1) / q.w()) * q.vec();
   if (!(detail::is_finite(g.x()) && detail::is_finite(g.y()) && detail::is_finite(g.z()))) {
-    throw Error(ErrorCode::singular, "Gibbs vector is infinite for a 180° turn (w = " + detail::str(q.w()) +
+    ::quatframe::detail::raise(ErrorCode::singular, "Gibbs vector is infinite for a 180° turn (w = " + detail::str(q.w()) +
                                          " is too close to 0 for it to be a double)");
   }
   return g;
@@ -57,7 +57,7 @@ Vector3<T> gibbs_from_quaternion(const Quaternion<T>& q_in) {
 /// ^A_B q from a Gibbs vector g (any finite g): (1, −g)/√(1 + ‖g‖²), evaluated without
 /// overflow for large ‖g‖. Throws Error(non_finite) for NaN/Inf.
 template <typename T>
-Quaternion<T> quaternion_from_gibbs(const Vector3<T>& g) {
+[[nodiscard]] Quaternion<T> quaternion_from_gibbs(const Vector3<T>& g) {
   detail::require_finite("Gibbs vector", g.x(), g.y(), g.z());
   const T s = g.cwiseAbs().maxCoeff();
   if (s > T(1)) {

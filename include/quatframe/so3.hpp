@@ -38,7 +38,7 @@ enum class Perturbation { right, left };
 
 /// [v]×, the skew-symmetric matrix with [v]×·u = v × u.
 template <typename T>
-Matrix3<T> hat(const Vector3<T>& v) {
+[[nodiscard]] Matrix3<T> hat(const Vector3<T>& v) {
   Matrix3<T> m;
   // clang-format off
   m << T(0),  -v.z(), v.y(),
@@ -51,7 +51,7 @@ Matrix3<T> hat(const Vector3<T>& v) {
 /// The vector v of a skew-symmetric matrix [v]×; of any other matrix, that of its
 /// skew-symmetric part (m − mᵀ)/2.
 template <typename T>
-Vector3<T> vee(const Matrix3<T>& m) {
+[[nodiscard]] Vector3<T> vee(const Matrix3<T>& m) {
   return Vector3<T>((m(2, 1) - m(1, 2)) / T(2), (m(0, 2) - m(2, 0)) / T(2), (m(1, 0) - m(0, 1)) / T(2));
 }
 
@@ -59,7 +59,7 @@ namespace detail {
 
 /// Σ c[k]·x^k by Horner's rule.
 template <typename T, std::size_t N>
-T series(const long double (&c)[N], const T& x) {
+[[nodiscard]] T series(const long double (&c)[N], const T& x) {
   T sum = quatframe::detail::constant<T>(c[N - 1]);
   for (std::size_t k = N - 1; k-- > 0;) {
     sum = sum * x + quatframe::detail::constant<T>(c[k]);
@@ -119,7 +119,7 @@ constexpr long double rate_d2_c[] = {
 
 /// (1 − cos θ)/θ² as a function of x = θ².
 template <typename T>
-T one_minus_cos_over_sq(const T& x) {
+[[nodiscard]] T one_minus_cos_over_sq(const T& x) {
   using std::cos;
   using std::sqrt;
   if (x < quatframe::detail::constant<T>(series_limit)) return series(one_minus_cos_c, x);
@@ -129,7 +129,7 @@ T one_minus_cos_over_sq(const T& x) {
 
 /// (θ − sin θ)/θ³ as a function of x = θ².
 template <typename T>
-T theta_minus_sin_over_cube(const T& x) {
+[[nodiscard]] T theta_minus_sin_over_cube(const T& x) {
   using std::sin;
   using std::sqrt;
   if (x < quatframe::detail::constant<T>(series_limit)) return series(theta_minus_sin_c, x);
@@ -142,7 +142,7 @@ T theta_minus_sin_over_cube(const T& x) {
 /// (sin u − u cos u)/(4u³) ÷ (sin u / u), whose numerator series Σ (−1)^(k+1) 2k u^(2k−2)/(2k+1)!
 /// has no cancellation.
 template <typename T>
-T inverse_jacobian_coefficient(const T& x) {
+[[nodiscard]] T inverse_jacobian_coefficient(const T& x) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -157,7 +157,7 @@ T inverse_jacobian_coefficient(const T& x) {
 
 /// (2(1 − cos θ) − θ sin θ)/θ⁴ = −(d/dθ of (1 − cos θ)/θ²)/θ, as a function of x = θ².
 template <typename T>
-T rate_coefficient_1(const T& x) {
+[[nodiscard]] T rate_coefficient_1(const T& x) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -168,7 +168,7 @@ T rate_coefficient_1(const T& x) {
 
 /// (3 sin θ − θ cos θ − 2θ)/θ⁵ = (d/dθ of (θ − sin θ)/θ³)/θ, as a function of x = θ².
 template <typename T>
-T rate_coefficient_2(const T& x) {
+[[nodiscard]] T rate_coefficient_2(const T& x) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -179,12 +179,12 @@ T rate_coefficient_2(const T& x) {
 
 /// Series thresholds for Exp and Log: below them a few Taylor terms are exact to ε of the type.
 template <typename T>
-long double exp_series_limit() {
+[[nodiscard]] long double exp_series_limit() {
   // cos u and sin u / u to u⁶: first omitted term u⁸/8! — below ε when θ² = 4u² < 4·(8!·ε)^(1/4).
   return 4.0L * std::sqrt(std::sqrt(40320.0L * quatframe::detail::base_epsilon<T>()));
 }
 template <typename T>
-long double log_series_limit() {
+[[nodiscard]] long double log_series_limit() {
   // atan t / t to t⁸: first omitted term t¹⁰/11 — below ε when t² < (11·ε)^(1/5).
   return std::pow(11.0L * quatframe::detail::base_epsilon<T>(), 0.2L);
 }
@@ -194,7 +194,7 @@ long double log_series_limit() {
 /// Exp(φ): the unit quaternion (cos θ/2, sin(θ/2)·φ/θ), θ = ‖φ‖, whose matrix is exp([φ]×).
 /// In the seed's frame sense, quaternion_from_rotation_vector(−φ). Exact at and near φ = 0.
 template <typename T>
-Quaternion<T> exp(const Vector3<T>& phi) {
+[[nodiscard]] Quaternion<T> exp(const Vector3<T>& phi) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -213,7 +213,7 @@ Quaternion<T> exp(const Vector3<T>& phi) {
 /// the result is that of q/‖q‖). q and −q give the same φ. Exact for tiny angles and near π
 /// (through atan2; at exactly π the axis keeps the sign of q's vector part with w ≥ 0).
 template <typename T>
-Vector3<T> log(const Quaternion<T>& q) {
+[[nodiscard]] Vector3<T> log(const Quaternion<T>& q) {
   using std::atan2;
   using std::sqrt;
   const bool flip = q.w() < T(0);
@@ -233,14 +233,14 @@ Vector3<T> log(const Quaternion<T>& q) {
 
 /// Exp(φ) as a rotation matrix, exp([φ]×).
 template <typename T>
-Matrix3<T> exp_matrix(const Vector3<T>& phi) {
+[[nodiscard]] Matrix3<T> exp_matrix(const Vector3<T>& phi) {
   return matrix_from_quaternion(so3::exp(phi));
 }
 
 /// The right Jacobian Jr(φ) = I − (1−cos θ)/θ²·[φ]× + (θ−sin θ)/θ³·[φ]×²: Exp(φ + δ) ≈
 /// Exp(φ) ⊗ Exp(Jr(φ)·δ). It maps the rate of φ to the angular velocity in the right form.
 template <typename T>
-Matrix3<T> right_jacobian(const Vector3<T>& phi) {
+[[nodiscard]] Matrix3<T> right_jacobian(const Vector3<T>& phi) {
   const T x = phi.squaredNorm();
   const Matrix3<T> k = hat(phi);
   return Matrix3<T>::Identity() - detail::one_minus_cos_over_sq(x) * k + detail::theta_minus_sin_over_cube(x) * (k * k);
@@ -248,7 +248,7 @@ Matrix3<T> right_jacobian(const Vector3<T>& phi) {
 
 /// The left Jacobian Jl(φ) = Jr(−φ): Exp(φ + δ) ≈ Exp(Jl(φ)·δ) ⊗ Exp(φ).
 template <typename T>
-Matrix3<T> left_jacobian(const Vector3<T>& phi) {
+[[nodiscard]] Matrix3<T> left_jacobian(const Vector3<T>& phi) {
   const T x = phi.squaredNorm();
   const Matrix3<T> k = hat(phi);
   return Matrix3<T>::Identity() + detail::one_minus_cos_over_sq(x) * k + detail::theta_minus_sin_over_cube(x) * (k * k);
@@ -256,7 +256,7 @@ Matrix3<T> left_jacobian(const Vector3<T>& phi) {
 
 /// Jr(φ)⁻¹ = I + ½[φ]× + (1/θ² − (1+cos θ)/(2θ sin θ))·[φ]×², in closed form; finite for θ < 2π.
 template <typename T>
-Matrix3<T> right_jacobian_inverse(const Vector3<T>& phi) {
+[[nodiscard]] Matrix3<T> right_jacobian_inverse(const Vector3<T>& phi) {
   const T x = phi.squaredNorm();
   const Matrix3<T> k = hat(phi);
   return Matrix3<T>::Identity() + k / T(2) + detail::inverse_jacobian_coefficient(x) * (k * k);
@@ -264,7 +264,7 @@ Matrix3<T> right_jacobian_inverse(const Vector3<T>& phi) {
 
 /// Jl(φ)⁻¹ = Jr(−φ)⁻¹ = I − ½[φ]× + (1/θ² − (1+cos θ)/(2θ sin θ))·[φ]×².
 template <typename T>
-Matrix3<T> left_jacobian_inverse(const Vector3<T>& phi) {
+[[nodiscard]] Matrix3<T> left_jacobian_inverse(const Vector3<T>& phi) {
   const T x = phi.squaredNorm();
   const Matrix3<T> k = hat(phi);
   return Matrix3<T>::Identity() - k / T(2) + detail::inverse_jacobian_coefficient(x) * (k * k);
@@ -273,19 +273,19 @@ Matrix3<T> left_jacobian_inverse(const Vector3<T>& phi) {
 /// The adjoint Ad(q) = M(q): Exp(Ad(q)·φ) = q ⊗ Exp(φ) ⊗ q⁻¹. It turns a right-form tangent
 /// vector (From-frame coordinates) into the left form (To-frame coordinates).
 template <typename T>
-Matrix3<T> adjoint(const Quaternion<T>& q) {
+[[nodiscard]] Matrix3<T> adjoint(const Quaternion<T>& q) {
   return matrix_from_quaternion(q);
 }
 
 /// x ⊕ φ: x ⊗ Exp(φ) (right) or Exp(φ) ⊗ x (left).
 template <typename T>
-Quaternion<T> plus(const Quaternion<T>& x, const Vector3<T>& phi, Perturbation form) {
+[[nodiscard]] Quaternion<T> plus(const Quaternion<T>& x, const Vector3<T>& phi, Perturbation form) {
   return form == Perturbation::right ? x * so3::exp(phi) : so3::exp(phi) * x;
 }
 
 /// y ⊖ x: Log(x⁻¹ ⊗ y) (right) or Log(y ⊗ x⁻¹) (left), so that x ⊕ (y ⊖ x) = ±y.
 template <typename T>
-Vector3<T> minus(const Quaternion<T>& y, const Quaternion<T>& x, Perturbation form) {
+[[nodiscard]] Vector3<T> minus(const Quaternion<T>& y, const Quaternion<T>& x, Perturbation form) {
   return form == Perturbation::right ? so3::log(x.conjugate() * y) : so3::log(y * x.conjugate());
 }
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>  // cross products
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
@@ -39,14 +40,14 @@ class RotationSpline {
       : times_(std::move(times)) {
     const std::size_t n = times_.size();
     if (keys.size() != n) {
-      throw Error(ErrorCode::too_few,
+      ::quatframe::detail::raise(ErrorCode::too_few,
                   std::to_string(n) + " times for " + std::to_string(keys.size()) + " key rotations");
     }
-    if (n < 2) throw Error(ErrorCode::too_few, "a rotation spline needs at least 2 keys, got " + std::to_string(n));
+    if (n < 2) ::quatframe::detail::raise(ErrorCode::too_few, "a rotation spline needs at least 2 keys, got " + std::to_string(n));
     for (std::size_t i = 0; i < n; ++i) {
       detail::require_finite(("time of key " + std::to_string(i + 1)).c_str(), times_[i]);
       if (i > 0 && !(times_[i] > times_[i - 1])) {
-        throw Error(ErrorCode::not_increasing, "key times must increase: key " + std::to_string(i + 1) + " at " +
+        ::quatframe::detail::raise(ErrorCode::not_increasing, "key times must increase: key " + std::to_string(i + 1) + " at " +
                                                    detail::str(times_[i]) + " follows " + detail::str(times_[i - 1]));
       }
       check_unit_quaternion(keys[i], tol);
@@ -89,7 +90,7 @@ class RotationSpline {
   };
 
   /// d/dt(Jr(φ))·φ̇: the part of the angular acceleration quadratic in φ̇.
-  static Vector3<T> nonlinear_term(const Vector3<T>& phi, const Vector3<T>& phi_dot) {
+  [[nodiscard]] static Vector3<T> nonlinear_term(const Vector3<T>& phi, const Vector3<T>& phi_dot) {
     const T x = phi.squaredNorm();
     const Vector3<T> c = phi.cross(phi_dot);
     return phi.dot(phi_dot) * (so3::detail::rate_coefficient_1(x) * c +
@@ -97,10 +98,10 @@ class RotationSpline {
            so3::detail::theta_minus_sin_over_cube(x) * phi_dot.cross(c);
   }
 
-  Segment locate(const T& t) const {
+  [[nodiscard]] Segment locate(const T& t) const {
     detail::require_finite("spline time", t);
     if (t < times_.front() || t > times_.back()) {
-      throw Error(ErrorCode::out_of_range, "time " + detail::str(t) + " is outside the spline's keys [" +
+      ::quatframe::detail::raise(ErrorCode::out_of_range, "time " + detail::str(t) + " is outside the spline's keys [" +
                                                detail::str(times_.front()) + ", " + detail::str(times_.back()) + "]");
     }
     const auto it = std::upper_bound(times_.begin(), times_.end(), t);
@@ -133,7 +134,7 @@ class RotationSpline {
     for (std::size_t i = 0; i < m; ++i) {
       h[i] = (times_[i + 1] - times_[i]) / span;
       if (!(h[i] > T(0)) || !detail::is_finite(h[i])) {
-        throw Error(ErrorCode::not_increasing, "key times " + detail::str(times_[i]) + " and " +
+        ::quatframe::detail::raise(ErrorCode::not_increasing, "key times " + detail::str(times_[i]) + " and " +
                                                    detail::str(times_[i + 1]) + " are too close to tell apart");
       }
       delta[i] = so3::log(orientation_[i].conjugate() * orientation_[i + 1]);
@@ -169,7 +170,7 @@ class RotationSpline {
       Eigen::SparseLU<Eigen::SparseMatrix<T>> lu;
       lu.compute(a);
       if (lu.info() != Eigen::Success) {
-        throw Error(ErrorCode::singular, "the rotation spline's system cannot be solved: key times are too unevenly spaced");
+        ::quatframe::detail::raise(ErrorCode::singular, "the rotation spline's system cannot be solved: key times are too unevenly spaced");
       }
       Eigen::Matrix<T, Eigen::Dynamic, 1> fixed(unknowns), rhs(unknowns), x(unknowns);
       for (std::size_t k = 1; k + 1 < n; ++k) {
@@ -201,7 +202,7 @@ class RotationSpline {
         }
       }
       if (!settled) {
-        throw Error(ErrorCode::singular,
+        ::quatframe::detail::raise(ErrorCode::singular,
                     "the rotation spline's angular velocities did not settle; are neighbouring keys more than a "
                     "half turn apart?");
       }
@@ -212,7 +213,7 @@ class RotationSpline {
       start_tangent_[i] = h[i] * omega[i];                  // h·φ̇ at the segment's start (Jr(0) = I)
       end_tangent_[i] = h[i] * (jr_inv[i] * omega[i + 1]);  // h·φ̇ at its end
       if (!start_tangent_[i].allFinite() || !end_tangent_[i].allFinite()) {
-        throw Error(ErrorCode::singular, "the rotation spline overflows: key times are too unevenly spaced");
+        ::quatframe::detail::raise(ErrorCode::singular, "the rotation spline overflows: key times are too unevenly spaced");
       }
     }
   }

@@ -10,7 +10,7 @@ namespace quatframe {
 /// values printed to 7 significant digits, tight enough that no scaled or sheared input
 /// passes. Inputs that pass are normalised exactly, so the tolerance never leaks into a result.
 template <typename T>
-T default_tolerance() {
+[[nodiscard]] T default_tolerance() {
   using Real = typename Eigen::NumTraits<T>::Real;
   const Real floor = static_cast<Real>(1e-6);
   const Real scaled = Real(64) * Eigen::NumTraits<Real>::epsilon();
@@ -23,7 +23,7 @@ T default_tolerance() {
 /// it the first and third angles are each determined only to about (input error) / distance;
 /// the report changes no angle (see EulerAngles).
 template <typename T>
-T gimbal_lock_tolerance() {
+[[nodiscard]] T gimbal_lock_tolerance() {
   using Real = typename Eigen::NumTraits<T>::Real;
   const Real floor = static_cast<Real>(1e-7);
   const Real scaled = Real(8) * Eigen::NumTraits<Real>::epsilon();

@@ -103,25 +103,25 @@ constexpr void require_same_frame() {
 
 /// point − point: the direction from b to a. direction − direction: their difference.
 template <typename FA, typename FB, typename K, typename T>
-FrameVector<FA, direction_kind, T> operator-(const FrameVector<FA, K, T>& a, const FrameVector<FB, K, T>& b) {
+[[nodiscard]] FrameVector<FA, direction_kind, T> operator-(const FrameVector<FA, K, T>& a, const FrameVector<FB, K, T>& b) {
   detail::require_same_frame<FA, FB>();
   return FrameVector<FA, direction_kind, T>(a.coords() - b.coords());
 }
 /// point ± direction: a point; direction + direction: a direction. Two points do not add.
 template <typename FA, typename FB, typename K, typename T>
-FrameVector<FA, K, T> operator+(const FrameVector<FA, K, T>& a, const FrameVector<FB, direction_kind, T>& d) {
+[[nodiscard]] FrameVector<FA, K, T> operator+(const FrameVector<FA, K, T>& a, const FrameVector<FB, direction_kind, T>& d) {
   detail::require_same_frame<FA, FB>();
   return FrameVector<FA, K, T>(a.coords() + d.coords());
 }
 template <typename FA, typename FB, typename T>
-FrameVector<FA, point_kind, T> operator-(const FrameVector<FA, point_kind, T>& p,
+[[nodiscard]] FrameVector<FA, point_kind, T> operator-(const FrameVector<FA, point_kind, T>& p,
                                          const FrameVector<FB, direction_kind, T>& d) {
   detail::require_same_frame<FA, FB>();
   return FrameVector<FA, point_kind, T>(p.coords() - d.coords());
 }
 /// direction + point: a point.
 template <typename FA, typename FB, typename T>
-FrameVector<FB, point_kind, T> operator+(const FrameVector<FA, direction_kind, T>& d,
+[[nodiscard]] FrameVector<FB, point_kind, T> operator+(const FrameVector<FA, direction_kind, T>& d,
                                          const FrameVector<FB, point_kind, T>& p) {
   return p + d;
 }
@@ -139,17 +139,17 @@ void operator-(const FrameVector<FA, direction_kind, T>&, const FrameVector<FB, 
 
 /// Scaling: directions only.
 template <typename F, typename K, typename T>
-FrameVector<F, K, T> operator*(const T& s, const FrameVector<F, K, T>& v) {
+[[nodiscard]] FrameVector<F, K, T> operator*(const T& s, const FrameVector<F, K, T>& v) {
   static_assert(std::is_same_v<K, direction_kind>,
                 "quatframe: a point does not scale (the result would depend on where the origin is)");
   return FrameVector<F, K, T>(s * v.coords());
 }
 template <typename F, typename K, typename T>
-FrameVector<F, K, T> operator*(const FrameVector<F, K, T>& v, const T& s) {
+[[nodiscard]] FrameVector<F, K, T> operator*(const FrameVector<F, K, T>& v, const T& s) {
   return s * v;
 }
 template <typename F, typename K, typename T>
-FrameVector<F, K, T> operator/(const FrameVector<F, K, T>& v, const T& s) {
+[[nodiscard]] FrameVector<F, K, T> operator/(const FrameVector<F, K, T>& v, const T& s) {
   static_assert(std::is_same_v<K, direction_kind>,
                 "quatframe: a point does not scale (the result would depend on where the origin is)");
   return FrameVector<F, K, T>(v.coords() / s);
@@ -169,7 +169,10 @@ template <typename FA, typename FB, typename KA, typename KB, typename T>
   static_assert(std::is_same_v<KA, direction_kind> && std::is_same_v<KB, direction_kind>,
                 "quatframe: cross takes two directions; for a point take the direction from an origin first");
   detail::require_same_frame<FA, FB>();
-  return FrameVector<FA, direction_kind, T>(a.coords().cross(b.coords()));
+  const Vector3<T>& u = a.coords();
+  const Vector3<T>& v = b.coords();  // written out: Eigen's cross() needs its Geometry module
+  return FrameVector<FA, direction_kind, T>(u.y() * v.z() - u.z() * v.y(), u.z() * v.x() - u.x() * v.z(),
+                                            u.x() * v.y() - u.y() * v.x());
 }
 
 /// A rigid transform with its frames known only at run time (the frame graph's currency):
@@ -180,18 +183,18 @@ struct RigidTransform {
   Quaternion<T> rotation;
   Vector3<T> translation = Vector3<T>::Zero();
 
-  static RigidTransform identity() { return {Quaternion<T>(), Vector3<T>::Zero()}; }
+  [[nodiscard]] static RigidTransform identity() { return {Quaternion<T>(), Vector3<T>::Zero()}; }
   /// Point: rotate, then translate.
-  Vector3<T> apply_to_point(const Vector3<T>& p_in_From) const { return transform(rotation, p_in_From) + translation; }
+  [[nodiscard]] Vector3<T> apply_to_point(const Vector3<T>& p_in_From) const { return transform(rotation, p_in_From) + translation; }
   /// Direction: rotate only.
-  Vector3<T> apply_to_direction(const Vector3<T>& d_in_From) const { return transform(rotation, d_in_From); }
+  [[nodiscard]] Vector3<T> apply_to_direction(const Vector3<T>& d_in_From) const { return transform(rotation, d_in_From); }
   /// To ← From becomes From ← To: rotation conjugated, translation −R⁻¹ · t.
-  RigidTransform inverse() const {
+  [[nodiscard]] RigidTransform inverse() const {
     const Quaternion<T> inv = rotation.conjugate();
     return {inv, -transform(inv, translation)};
   }
   /// The 4×4 homogeneous matrix [^From_To M, t; 0 0 0 1].
-  Eigen::Matrix<T, 4, 4> matrix() const {
+  [[nodiscard]] Eigen::Matrix<T, 4, 4> matrix() const {
     Eigen::Matrix<T, 4, 4> h = Eigen::Matrix<T, 4, 4>::Identity();
     h.template topLeftCorner<3, 3>() = matrix_from_quaternion(rotation);
     h.template topRightCorner<3, 1>() = translation;
@@ -202,7 +205,7 @@ struct RigidTransform {
 /// (C ← B) ∘ (B ← A) = C ← A: rotation ^B_C q ⊗ ^A_B q (renormalised, as FrameRotation's
 /// product, so that chains of transforms stay rigid), translation R_CB · t_BA + t_CB.
 template <typename T>
-RigidTransform<T> operator*(const RigidTransform<T>& C_from_B, const RigidTransform<T>& B_from_A) {
+[[nodiscard]] RigidTransform<T> operator*(const RigidTransform<T>& C_from_B, const RigidTransform<T>& B_from_A) {
   return {renormalized(C_from_B.rotation * B_from_A.rotation), C_from_B.apply_to_point(B_from_A.translation)};
 }
 
@@ -210,9 +213,9 @@ RigidTransform<T> operator*(const RigidTransform<T>& C_from_B, const RigidTransf
 /// (0, 0, 0, 1) (Error(not_orthonormal) otherwise — it is no rigid motion), the rotation block
 /// passes check_rotation_matrix, the translation is finite.
 template <typename T>
-RigidTransform<T> rigid_transform_from_matrix(const Eigen::Matrix<T, 4, 4>& h, const T& tol = default_tolerance<T>()) {
+[[nodiscard]] RigidTransform<T> rigid_transform_from_matrix(const Eigen::Matrix<T, 4, 4>& h, const T& tol = default_tolerance<T>()) {
   if (!(h(3, 0) == T(0) && h(3, 1) == T(0) && h(3, 2) == T(0) && h(3, 3) == T(1))) {
-    throw Error(ErrorCode::not_orthonormal, "homogeneous matrix's last row is not (0, 0, 0, 1)");
+    ::quatframe::detail::raise(ErrorCode::not_orthonormal, "homogeneous matrix's last row is not (0, 0, 0, 1)");
   }
   const Matrix3<T> r = h.template topLeftCorner<3, 3>();
   const Vector3<T> t = h.template topRightCorner<3, 1>();
@@ -253,26 +256,38 @@ class FrameTransform {
   [[nodiscard]] static FrameTransform identity() { return FrameTransform(); }
   /// From a homogeneous matrix [^From_To M, origin of From in To; 0 0 0 1], validated
   /// (see rigid_transform_from_matrix).
-  static FrameTransform from_matrix(const Eigen::Matrix<T, 4, 4>& h, const T& tol = default_tolerance<T>()) {
+  [[nodiscard]] static FrameTransform from_matrix(const Eigen::Matrix<T, 4, 4>& h, const T& tol = default_tolerance<T>()) {
     return FrameTransform(rigid_transform_from_matrix(h, tol));
   }
+  /// The same, or the ErrorCode from_matrix would throw (not_orthonormal for a last row that is
+  /// not 0 0 0 1, non_finite, or the rotation block's problem).
+  [[nodiscard]] static Result<FrameTransform> try_from_matrix(const Eigen::Matrix<T, 4, 4>& h,
+                                                              const T& tol = default_tolerance<T>()) noexcept(
+      std::is_floating_point_v<T>) {
+    if (!(h(3, 0) == T(0) && h(3, 1) == T(0) && h(3, 2) == T(0) && h(3, 3) == T(1))) return ErrorCode::not_orthonormal;
+    const Matrix3<T> r = h.template topLeftCorner<3, 3>();
+    const Vector3<T> t = h.template topRightCorner<3, 1>();
+    if (const auto problem = rotation_matrix_problem(r, tol)) return *problem;
+    if (!detail::all_finite(t)) return ErrorCode::non_finite;
+    return FrameTransform(RigidTransform<T>{detail::quaternion_from_valid_matrix(r), t});
+  }
   /// From an untyped transform whose frames the caller vouches for.
-  static FrameTransform from_rigid_transform(const RigidTransform<T>& t) { return FrameTransform(t); }
+  [[nodiscard]] static FrameTransform from_rigid_transform(const RigidTransform<T>& t) { return FrameTransform(t); }
 
-  FrameRotation<To, From, T> rotation() const {
+  [[nodiscard]] FrameRotation<To, From, T> rotation() const {
     return FrameRotation<To, From, T>::from_unit_quaternion_unchecked(t_.rotation);
   }
   /// From's origin in To.
-  Point<To, T> origin() const { return Point<To, T>(t_.translation); }
-  const RigidTransform<T>& rigid_transform() const { return t_; }
-  Eigen::Matrix<T, 4, 4> matrix() const { return t_.matrix(); }
+  [[nodiscard]] Point<To, T> origin() const { return Point<To, T>(t_.translation); }
+  [[nodiscard]] const RigidTransform<T>& rigid_transform() const { return t_; }
+  [[nodiscard]] Eigen::Matrix<T, 4, 4> matrix() const { return t_.matrix(); }
 
-  FrameTransform<From, To, T> inverse() const {
+  [[nodiscard]] FrameTransform<From, To, T> inverse() const {
     return FrameTransform<From, To, T>::from_rigid_transform(t_.inverse());
   }
 
   template <typename RhsTo, typename RhsFrom>
-  FrameTransform<To, RhsFrom, T> operator*(const FrameTransform<RhsTo, RhsFrom, T>& rhs) const {
+  [[nodiscard]] FrameTransform<To, RhsFrom, T> operator*(const FrameTransform<RhsTo, RhsFrom, T>& rhs) const {
     static_assert(std::is_same_v<From, RhsTo>,
                   "quatframe: frames do not chain: in FrameTransform<C, B> * FrameTransform<B, A> the left "
                   "side's From frame must be the right side's To frame");

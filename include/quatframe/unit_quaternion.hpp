@@ -2,34 +2,53 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <string>
+#include <type_traits>
 
 #include "quaternion.hpp"
 #include "tolerance.hpp"
 
 namespace quatframe {
 
+/// Why q is not a finite quaternion with |‖q‖ − 1| ≤ tol (non_finite, zero_norm, not_unit), or
+/// nothing when it is: check_unit_quaternion's test, without throwing or building a message.
+template <typename T>
+[[nodiscard]] std::optional<ErrorCode> unit_quaternion_problem(const Quaternion<T>& q,
+                                                               const T& tol = default_tolerance<T>()) noexcept(
+    std::is_floating_point_v<T>) {
+  using std::abs;
+  using std::sqrt;
+  if (!(detail::is_finite(q.w()) && detail::is_finite(q.x()) && detail::is_finite(q.y()) && detail::is_finite(q.z()))) {
+    return ErrorCode::non_finite;
+  }
+  const T n = sqrt(q.squared_norm());
+  if (n == T(0)) return ErrorCode::zero_norm;
+  if (abs(n - T(1)) > tol) return ErrorCode::not_unit;
+  return std::nullopt;
+}
+
 /// Throws unless q is a finite quaternion with |‖q‖ − 1| ≤ tol: Error(non_finite),
 /// Error(zero_norm) or Error(not_unit), the message naming the norm found.
 template <typename T>
 void check_unit_quaternion(const Quaternion<T>& q, const T& tol = default_tolerance<T>()) {
-  using std::abs;
   using std::sqrt;
-  detail::require_finite("quaternion", q.w(), q.x(), q.y(), q.z());
-  const T n = sqrt(q.squared_norm());
-  if (n == T(0)) {
-    throw Error(ErrorCode::zero_norm, "quaternion is zero: (0, 0, 0, 0) is no rotation");
-  }
-  if (abs(n - T(1)) > tol) {
-    throw Error(ErrorCode::not_unit,
-                "quaternion norm is " + detail::str(n) + ", not 1 (tolerance " + detail::str(tol) + ")");
+  const std::optional<ErrorCode> problem = unit_quaternion_problem(q, tol);
+  if (!problem) return;
+  switch (*problem) {
+    case ErrorCode::non_finite: ::quatframe::detail::raise(*problem, "quaternion contains NaN or infinity");
+    case ErrorCode::zero_norm:
+      ::quatframe::detail::raise(*problem, "quaternion is zero: (0, 0, 0, 0) is no rotation");
+    default:
+      ::quatframe::detail::raise(*problem, "quaternion norm is " + detail::str(T(sqrt(q.squared_norm()))) +
+                                               ", not 1 (tolerance " + detail::str(tol) + ")");
   }
 }
 
 /// The sign-canonical form of a rotation quaternion (q and −q are the same rotation):
 /// w > 0, or w = 0 and the first non-zero of x, y, z positive.
 template <typename T>
-Quaternion<T> canonical(const Quaternion<T>& q) {
+[[nodiscard]] Quaternion<T> canonical(const Quaternion<T>& q) {
   const bool flip =
       q.w() < T(0) ||
       (q.w() == T(0) && (q.x() < T(0) || (q.x() == T(0) && (q.y() < T(0) || (q.y() == T(0) && q.z() < T(0))))));
@@ -42,7 +61,7 @@ Quaternion<T> canonical(const Quaternion<T>& q) {
 /// products in the same spirit; scipy normalises each one). No square root, no division; not
 /// meant for a q far from unit (a zero q stays zero).
 template <typename T>
-Quaternion<T> renormalized(const Quaternion<T>& q) {
+[[nodiscard]] Quaternion<T> renormalized(const Quaternion<T>& q) {
   // The squared norm as a tree, (w² + x²) + (y² + z²): a shorter dependency chain than a sum in order.
   const T n2 = (q.w() * q.w() + q.x() * q.x()) + (q.y() * q.y() + q.z() * q.z());
   const T scale = T(1.5) - T(0.5) * n2;
@@ -53,7 +72,7 @@ Quaternion<T> renormalized(const Quaternion<T>& q) {
 /// it carries the coordinates ^A v of a vector to ^B v. Evaluated as
 /// v + 2w(u × v) + 2u × (u × v) with u the vector part: 15 multiplications, same result.
 template <typename T, typename Derived>
-Vector3<T> transform(const Quaternion<T>& q, const Eigen::MatrixBase<Derived>& v) {
+[[nodiscard]] Vector3<T> transform(const Quaternion<T>& q, const Eigen::MatrixBase<Derived>& v) {
   const T &w = q.w(), &ux = q.x(), &uy = q.y(), &uz = q.z();
   const T x = v(0), y = v(1), z = v(2);
   // t = 2 u × v; result = v + w t + u × t, written out so the compiler keeps it in registers.

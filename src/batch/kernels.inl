@@ -141,10 +141,45 @@ QUATFRAME_KERNEL_ATTR void transform_each(const T* q_wxyz, const T* in_xyz, T* o
   detail::rotate_each_aos(q_wxyz, in_xyz, out_xyz, 0, n);
 }
 
+// Euler angles: one function per sequence and frame, the plan a compile-time constant (every
+// index fixed, every branch on the sequence folded), chosen by a switch. Measured with AVX-512:
+// 70 against 40 million conversions per second for one loop over a run-time plan, and against
+// 42 when the 24 instances were inlined into one function (too large for GCC to keep the
+// blocks in registers). Not inlined into the switch for the same reason.
+template <typename T, int I, int J, bool Proper, bool Extrinsic>
+QUATFRAME_KERNEL_ATTR __attribute__((noinline)) void euler_fixed(const T* q_wxyz, T* angles, std::size_t n,
+                                                                 bool* gimbal_lock, T lock_tolerance) noexcept {
+  constexpr detail::FixedEulerPlan<I, J, Proper, Extrinsic> plan{};
+  if (gimbal_lock == nullptr) {  // a copy of the loop without the flags (and the branch on them)
+    detail::euler_blocks<Atan2>(q_wxyz, angles, n, plan, static_cast<bool*>(nullptr), lock_tolerance);
+  } else {
+    detail::euler_blocks<Atan2>(q_wxyz, angles, n, plan, gimbal_lock, lock_tolerance);
+  }
+}
+
+template <typename T, int I, int J>
+void euler_ij(const T* q_wxyz, T* angles, std::size_t n, const EulerPlan& plan, bool* gimbal_lock,
+              T lock_tolerance) noexcept {
+  if (plan.proper) {
+    (plan.extrinsic ? euler_fixed<T, I, J, true, true> : euler_fixed<T, I, J, true, false>)(q_wxyz, angles, n,
+                                                                                            gimbal_lock, lock_tolerance);
+  } else {
+    (plan.extrinsic ? euler_fixed<T, I, J, false, true> : euler_fixed<T, I, J, false, false>)(q_wxyz, angles, n,
+                                                                                              gimbal_lock, lock_tolerance);
+  }
+}
+
 template <typename T>
-QUATFRAME_KERNEL_ATTR void euler(const T* q_wxyz, T* angles, std::size_t n, const EulerPlan& plan, bool* gimbal_lock,
-                                 T lock_tolerance) noexcept {
-  detail::euler_blocks<Atan2>(q_wxyz, angles, n, plan, gimbal_lock, lock_tolerance);
+void euler(const T* q_wxyz, T* angles, std::size_t n, const EulerPlan& plan, bool* gimbal_lock,
+           T lock_tolerance) noexcept {
+  switch (3 * plan.i + plan.j) {  // k = 3 − i − j for every plan
+    case 1: return euler_ij<T, 0, 1>(q_wxyz, angles, n, plan, gimbal_lock, lock_tolerance);
+    case 2: return euler_ij<T, 0, 2>(q_wxyz, angles, n, plan, gimbal_lock, lock_tolerance);
+    case 3: return euler_ij<T, 1, 0>(q_wxyz, angles, n, plan, gimbal_lock, lock_tolerance);
+    case 5: return euler_ij<T, 1, 2>(q_wxyz, angles, n, plan, gimbal_lock, lock_tolerance);
+    case 6: return euler_ij<T, 2, 0>(q_wxyz, angles, n, plan, gimbal_lock, lock_tolerance);
+    default: return euler_ij<T, 2, 1>(q_wxyz, angles, n, plan, gimbal_lock, lock_tolerance);
+  }
 }
 
 // With AVX2: one quaternion per 256-bit (double) or 128-bit (float) register, explicitly, because

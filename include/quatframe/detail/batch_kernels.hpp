@@ -66,8 +66,8 @@ struct OneByOneAtan2 {
 
 /// Euler angles of n quaternions in blocks of 64 bytes whose 3 × block atan2 go to `Atan2::run`
 /// together (SIMD registers in the compiled component), the tail one at a time.
-template <typename Atan2, typename T>
-EIGEN_ALWAYS_INLINE void euler_blocks(const T* q_wxyz, T* angles, std::size_t n, const EulerPlan& plan,
+template <typename Atan2, typename T, typename Plan>
+EIGEN_ALWAYS_INLINE void euler_blocks(const T* q_wxyz, T* angles, std::size_t n, const Plan& plan,
                                       bool* gimbal_lock, const T& lock_tolerance) noexcept {
   constexpr std::size_t block = 64 / sizeof(T) > 0 ? 64 / sizeof(T) : 1;
   std::size_t i = 0;

@@ -8,6 +8,8 @@
 #include <string>
 #include <type_traits>
 
+#include <Eigen/Core>
+
 #include "../error.hpp"
 
 namespace quatframe::detail {
@@ -23,7 +25,7 @@ struct has_a_member<T, std::void_t<decltype(std::declval<const T&>().a)>> : std:
 
 /// The plain value of a scalar, for messages: itself, Eigen AutoDiffScalar's value(), ceres Jet's a.
 template <typename T>
-long double plain_value(const T& x) {
+[[nodiscard]] long double plain_value(const T& x) {
   if constexpr (std::is_arithmetic_v<T>) {
     return static_cast<long double>(x);
   } else if constexpr (has_value_member<T>::value) {
@@ -65,7 +67,7 @@ constexpr long double base_epsilon() {
 
 /// A long double constant as a T (rounded once to the underlying floating-point type).
 template <typename T>
-T constant(long double c) {
+[[nodiscard]] T constant(long double c) {
   return T(static_cast<base_real_t<T>>(c));
 }
 
@@ -95,7 +97,7 @@ inline void sin_cos(const T& x, T& s, T& c) {
 }
 
 template <typename T>
-bool is_finite(const T& x) {
+[[nodiscard]] bool is_finite(const T& x) {
   if constexpr (std::is_arithmetic_v<T>) {
     return std::isfinite(x);
   } else {
@@ -104,22 +106,31 @@ bool is_finite(const T& x) {
 }
 
 /// The shortest text that reads back as the same double (v rounded to double).
-inline std::string format_number(long double v) {
+[[nodiscard]] inline std::string format_number(long double v) {
   char buf[64];
   const auto result = std::to_chars(buf, buf + sizeof buf, static_cast<double>(v));
   return std::string(buf, result.ptr);
 }
 
 template <typename T>
-std::string str(const T& x) {
+[[nodiscard]] std::string str(const T& x) {
   return format_number(plain_value(x));
 }
 
 /// Throws Error(non_finite) naming `what` when any of the values is NaN or infinite.
+/// Every coefficient of v finite.
+template <typename Derived>
+[[nodiscard]] bool all_finite(const Eigen::MatrixBase<Derived>& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!is_finite(v.derived().coeff(i))) return false;
+  }
+  return true;
+}
+
 template <typename T, typename... Rest>
 void require_finite(const char* what, const T& first, const Rest&... rest) {
   if (!(is_finite(first) && (is_finite(rest) && ...))) {
-    throw Error(ErrorCode::non_finite, std::string(what) + " contains NaN or infinity");
+    ::quatframe::detail::raise(ErrorCode::non_finite, std::string(what) + " contains NaN or infinity");
   }
 }
 

@@ -1,0 +1,9 @@
+// quatframe estimation: rotation averaging (Eigen's eigenvalue solver), Wahba alignment (its
+// SVD) and the C² rotation spline (its sparse LU), with the core they build on. Header-only;
+// CMake target quatframe::quatframe.
+#pragma once
+
+#include "alignment.hpp"
+#include "averaging.hpp"
+#include "core.hpp"
+#include "spline.hpp"
