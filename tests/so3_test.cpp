@@ -290,3 +290,36 @@ TEST(So3AutoDiff, ExpAndLogAreDifferentiableAtTheIdentity) {
 }
 
 }  // namespace
+
+TEST(So3AutoDiff, FromMatrixAndEulerFromMatrixDerivativesMatchCentralDifferences) {
+  // FrameRotation<…, AutoDiffScalar>::from_matrix did not compile (a scalar expression times a
+  // quaternion); euler_from_matrix reads the entries directly. Both differentiated through a
+  // matrix Exp(φ + δ) and checked against central differences of the double functions.
+  struct From {};
+  struct To {};
+  const Eigen::Vector3d phi(0.3, -0.4, 0.5);
+  const Eigen::Matrix<AD, 3, 3> m = so3::exp_matrix(AV3(phi.cast<AD>() + variables(Eigen::Vector3d::Zero())));
+  const auto q = quatframe::FrameRotation<To, From, AD>::from_matrix(m).quaternion();
+  const auto e = quatframe::euler_from_matrix(m, quatframe::EulerSequence::zyx(), quatframe::EulerFrame::intrinsic);
+  const auto q_of = [&](const Eigen::Vector3d& d) {
+    return quatframe::FrameRotation<To, From>::from_matrix(so3::exp_matrix(Eigen::Vector3d(phi + d))).quaternion().wxyz();
+  };
+  const auto e_of = [&](const Eigen::Vector3d& d) {
+    return quatframe::euler_from_matrix(so3::exp_matrix(Eigen::Vector3d(phi + d)), quatframe::EulerSequence::zyx(),
+                                        quatframe::EulerFrame::intrinsic)
+        .angles;
+  };
+  const double h = 1e-6;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d dk = h * Eigen::Vector3d::Unit(k);
+    const Eigen::Vector4d dq = (q_of(dk) - q_of(-dk)) / (2 * h);
+    const Eigen::Vector3d de = (e_of(dk) - e_of(-dk)) / (2 * h);
+    EXPECT_NEAR(q.w().derivatives()(k), dq(0), 1e-8) << k;
+    EXPECT_NEAR(q.x().derivatives()(k), dq(1), 1e-8) << k;
+    EXPECT_NEAR(q.y().derivatives()(k), dq(2), 1e-8) << k;
+    EXPECT_NEAR(q.z().derivatives()(k), dq(3), 1e-8) << k;
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(e.angles(a).derivatives()(k), de(a), 1e-8) << k << " angle " << a;
+  }
+  EXPECT_FALSE(e.gimbal_lock);
+  EXPECT_NEAR(q.w().value(), q_of(Eigen::Vector3d::Zero())(0), 1e-15);
+}

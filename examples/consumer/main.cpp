@@ -4,12 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <type_traits>
 
 #include <quatframe/core.hpp>
+#include <quatframe/batch.hpp>  // declarations; float and double need quatframe::batch at link time
 #include <quatframe/estimation.hpp>
-#if defined(CONSUMER_BATCH)
-#include <quatframe/batch.hpp>
-#endif
 #if defined(CONSUMER_FRAMES_FILE)
 #include <quatframe/frames_file.hpp>
 #endif
@@ -30,6 +29,16 @@ int check_scalar() {
   const auto moved = quatframe::FrameTransform<B, A, T>::turned_and_moved(B_from_A, quatframe::Point<A, T>(1, 0, 0)) *
                      quatframe::Point<A, T>(1, 1, 0);
   const T tol = T(64) * std::numeric_limits<T>::epsilon();
+  if constexpr (std::is_same_v<T, long double>) {
+    // The header form of the batch functions (scalar types other than float and double): its
+    // loops under the consumer's own -O3 -march=native -Werror (GCC 12 once warned on the tail).
+    T q[4 * 9], angles[3 * 9];
+    for (int i = 0; i < 9; ++i) {
+      for (int k = 0; k < 4; ++k) q[4 * i + k] = C_from_B.quaternion().wxyz()(k);
+    }
+    quatframe::euler_from_quaternions(q, angles, 9, quatframe::EulerSequence::zyx(), quatframe::EulerFrame::intrinsic);
+    if (std::abs(angles[3 * 8] - e.angles(0)) > tol) return 1;
+  }
   // The seed: y of C; the angles (−90°, 90°, 0) at the lock; A's (1, 1, 0) is B's (1, 0, 0).
   const bool ok = (x_B_in_C - quatframe::Vector3<T>(0, 1, 0)).norm() < tol && e.gimbal_lock &&
                   (moved.coords() - quatframe::Vector3<T>(1, 0, 0)).norm() < tol;

@@ -104,7 +104,7 @@ namespace detail {
 /// Wraps an angle in [−3π, 3π] into (−π, π].
 template <typename T>
 [[nodiscard]] T wrap_pi(T a) {
-  const T pi = T(EIGEN_PI);
+  const T pi = constant<T>(3.141592653589793238462643383279502884L);
   if (a > pi) a -= T(2) * pi;
   if (a <= -pi) a += T(2) * pi;
   return a;
@@ -336,8 +336,11 @@ template <typename T>
                                         T* angles) {
   using std::abs;
   using std::atan2;
-  using std::hypot;
+  using std::sqrt;
   const auto R = [&m](int row, int col) -> const T& { return m(col, row); };  // R = mᵀ
+  // √(a² + b²) of two entries (|a|, |b| ≤ 1 + tol: no overflow; a square that underflows is of
+  // an entry below 1e-154, inside the snap band, where the angle is set anyway).
+  const auto length = [](const T& a, const T& b) -> T { return sqrt(T(a * a + b * b)); };
   const int i = plan.i, j = plan.j, k = plan.k;  // proper: k is the third axis, not i
   const T s = T(plan.sign);
   const T snap = T(2) * gimbal_snap_tolerance<T>();  // the lock to rounding: 4ε on sin(distance)
@@ -346,7 +349,7 @@ template <typename T>
   if (plan.proper) {
     // R = R_i(e2) R_j(e1) R_i(e0): R_ii = cos e1, (R_ij, s·R_ik) = sin e1 (sin e0, cos e0),
     // (R_ji, −s·R_ki) = sin e1 (sin e2, cos e2).
-    const T sin_middle = hypot(R(i, j), R(i, k));
+    const T sin_middle = length(R(i, j), R(i, k));
     e1 = atan2(sin_middle, R(i, i));
     distance = atan2(sin_middle, abs(R(i, i)));
     snapped = sin_middle <= snap;
@@ -364,7 +367,7 @@ template <typename T>
   } else {
     // R = R_k(e2) R_j(e1) R_i(e0): −s·R_ki = sin e1, (s·R_kj, R_kk) = cos e1 (sin e0, cos e0),
     // (s·R_ji, R_ii) = cos e1 (sin e2, cos e2).
-    const T cos_middle = hypot(R(i, i), R(j, i));
+    const T cos_middle = length(R(i, i), R(j, i));
     e1 = atan2(-s * R(k, i), cos_middle);
     distance = atan2(cos_middle, abs(R(k, i)));
     snapped = cos_middle <= snap;
@@ -382,7 +385,8 @@ template <typename T>
   if (snapped) {
     const T pi = constant<T>(3.141592653589793238462643383279502884L);
     // The middle angle exactly at its singular value, as from a quaternion.
-    e1 = plan.proper ? (R(i, i) > T(0) ? T(0) : pi) : (-s * R(k, i) > T(0) ? pi / T(2) : -pi / T(2));
+    const T half_pi = pi / T(2);
+    e1 = plan.proper ? (R(i, i) > T(0) ? T(0) : pi) : (-s * R(k, i) > T(0) ? half_pi : T(-half_pi));
   }
   angles[0] = wrap_pi(plan.extrinsic ? e0 : e2);
   angles[1] = e1;

@@ -117,7 +117,8 @@ namespace detail {
 template <typename T>
 [[nodiscard]] Quaternion<T> quaternion_from_valid_matrix(const Matrix3<T>& m) {
   const Quaternion<T> q = quaternion_from_matrix_unchecked(m);
-  return canonical((T(1) / q.norm()) * q);
+  const T inverse_norm = T(1) / q.norm();  // a T, not an expression (automatic-differentiation scalars)
+  return canonical(inverse_norm * q);
 }
 }  // namespace detail
 

@@ -20,15 +20,17 @@
 #include <sleef.h>
 // sleef.h declares its AVX2 and AVX-512 entry points only under -mavx / -mavx512f; the kernels
 // that call them are compiled for those sets by attribute instead, so they are declared here
-// (as sleef.h does, const-qualified return) when sleef.h did not.
+// when sleef.h did not.
+// Each carries the target of the code SLEEF compiled it for, so that the compiler passes the
+// vector arguments in the wide registers that code expects (clang refuses the call otherwise).
 extern "C" {
 #if !defined(__AVX__)
-const __m256d Sleef_atan2d4_u10avx2(__m256d, __m256d);
-const __m256 Sleef_atan2f8_u10avx2(__m256, __m256);
+__attribute__((target("avx2,fma"))) __m256d Sleef_atan2d4_u10avx2(__m256d, __m256d);
+__attribute__((target("avx2,fma"))) __m256 Sleef_atan2f8_u10avx2(__m256, __m256);
 #endif
 #if !defined(__AVX512F__)
-const __m512d Sleef_atan2d8_u10avx512f(__m512d, __m512d);
-const __m512 Sleef_atan2f16_u10avx512f(__m512, __m512);
+__attribute__((target("avx512f"))) __m512d Sleef_atan2d8_u10avx512f(__m512d, __m512d);
+__attribute__((target("avx512f"))) __m512 Sleef_atan2f16_u10avx512f(__m512, __m512);
 #endif
 }
 #endif

@@ -77,7 +77,7 @@ EIGEN_ALWAYS_INLINE void euler_blocks(const T* q_wxyz, T* angles, std::size_t n,
       const T* q = q_wxyz + 4 * (i + e);
       T ye[3], xe[3];
       euler_half_angles(q[0], q[1], q[2], q[3], plan, ye, xe);
-      for (int m = 0; m < 3; ++m) y[3 * e + m] = ye[m], x[3 * e + m] = xe[m];
+      for (std::size_t m = 0; m < 3; ++m) y[3 * e + m] = ye[m], x[3 * e + m] = xe[m];
     }
     Atan2::template run<3 * block>(y, x, half);
     for (std::size_t e = 0; e < block; ++e) {
