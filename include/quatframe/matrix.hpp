@@ -22,7 +22,10 @@ namespace quatframe {
 /// checked); the diagonal uses 1 − 2(·) forms, equal for unit q and one rounding shorter.
 template <typename T>
 [[nodiscard]] Matrix3<T> matrix_from_quaternion(const Quaternion<T>& q) {
-  const T w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const T& w = q.w();
+  const T& x = q.x();
+  const T& y = q.y();
+  const T& z = q.z();
   const T x2 = x + x, y2 = y + y, z2 = z + z;
   const T xx = x * x2, yy = y * y2, zz = z * z2;
   const T xy = x * y2, xz = x * z2, yz = y * z2;
