@@ -17,7 +17,8 @@ add_executable(quatframe_tests
   frames_file_test.cpp
   batch_test.cpp
   so3_test.cpp
-  calculus_test.cpp)
+  calculus_test.cpp
+  typed_calculus_test.cpp)
 target_link_libraries(quatframe_tests PRIVATE quatframe::quatframe quatframe::batch quatframe::frames_file GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(quatframe_tests PRIVATE QUATFRAME_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
@@ -152,6 +153,33 @@ quatframe_static_test(point_norm_fails transform_types.cpp
   DEFINES QUATFRAME_POINT_NORM EXPECT_ERROR "quatframe: a point has no length")
 quatframe_static_test(point_dot_fails transform_types.cpp
   DEFINES QUATFRAME_POINT_DOT EXPECT_ERROR "quatframe: dot takes two directions")
+
+quatframe_static_test(typed_calculus_compiles typed_calculus.cpp)
+set(_tangent "quatframe: a tangent of FrameRotation<To, From> is written in To")
+quatframe_static_test(tangent_of_third_frame_fails typed_calculus.cpp
+  DEFINES QUATFRAME_TANGENT_THIRD_FRAME EXPECT_ERROR ${_tangent})
+quatframe_static_test(tangent_of_same_frames_fails typed_calculus.cpp
+  DEFINES QUATFRAME_TANGENT_SAME_FRAMES EXPECT_ERROR "quatframe: To and From are the same type")
+quatframe_static_test(log_in_third_frame_fails typed_calculus.cpp
+  DEFINES QUATFRAME_LOG_THIRD_FRAME EXPECT_ERROR "is written in To or From, not in a third frame")
+quatframe_static_test(jacobian_of_other_input_fails typed_calculus.cpp
+  DEFINES QUATFRAME_JACOBIAN_WRONG_INPUT EXPECT_ERROR "quatframe: the Jacobian's input is written in another frame")
+quatframe_static_test(jacobians_that_do_not_chain_fail typed_calculus.cpp
+  DEFINES QUATFRAME_JACOBIAN_CHAIN EXPECT_ERROR "quatframe: Jacobians do not chain")
+quatframe_static_test(compose_with_mixed_forms_fails typed_calculus.cpp
+  DEFINES QUATFRAME_COMPOSE_MIXED_FORMS EXPECT_ERROR "quatframe: compose's Jacobians name the tangent frames of one form")
+quatframe_static_test(inverse_jacobian_in_wrong_frame_fails typed_calculus.cpp
+  DEFINES QUATFRAME_INVERSE_JACOBIAN EXPECT_ERROR "quatframe: the inverse's tangent is written in the other frame")
+quatframe_static_test(spline_rate_in_third_frame_fails typed_calculus.cpp
+  DEFINES QUATFRAME_SPLINE_THIRD_FRAME EXPECT_ERROR "quatframe: the spline's angular velocity is written in its To or From")
+quatframe_static_test(swapped_alignment_fails typed_calculus.cpp
+  DEFINES QUATFRAME_ALIGN_SWAPPED EXPECT_ERROR ${_swapped})
+quatframe_static_test(batch_in_wrong_frame_fails typed_calculus.cpp
+  DEFINES QUATFRAME_BATCH_WRONG_FRAME EXPECT_ERROR "quatframe: the input vectors are not in the rotation's From frame")
+quatframe_static_test(batch_compose_without_chain_fails typed_calculus.cpp
+  DEFINES QUATFRAME_BATCH_NO_CHAIN EXPECT_ERROR "quatframe: frames do not chain: a")
+quatframe_static_test(graph_tag_without_name_fails typed_calculus.cpp
+  DEFINES QUATFRAME_GRAPH_UNNAMED_TAG EXPECT_ERROR "quatframe: a frame tag used with the frame graph carries its run-time name")
 
 # The installed package, used by a consumer project as a user would.
 add_test(NAME install.consumer

@@ -86,7 +86,7 @@ TEST(Slerp, ShortestPathAndStableAtTheExtremes) {
   // to relative precision (no 0/0 in sin((1−s)Ω)/sin Ω).
   const V tiny(1e-13, -2e-13, 3e-13);
   const Q mid_tiny = quatframe::slerp(Q(1, 0, 0, 0), so3::exp(tiny), 0.5);
-  EXPECT_TRUE(near_mat(mid_tiny.vec(), V(tiny / 4), 2 * eps * 1e-13));
+  EXPECT_TRUE(near_mat(mid_tiny.vec(), V(-tiny / 4), 2 * eps * 1e-13));  // Exp(φ) ≈ (1, −φ/2)
   // Away from the identity the inputs hold a small turn only to their rounding (absolute ε).
   const Q q1 = q0 * so3::exp(tiny);
   EXPECT_TRUE(near_mat(so3::minus(quatframe::slerp(q0, q1, 0.5), q0, so3::Perturbation::right), V(tiny / 2), 4 * eps));
@@ -127,7 +127,8 @@ TEST(Mean, SignInvariantAndHandSolved) {
   // Geodesic mean of ±θ weighted 3:1 about one axis: the weighted mean angle, θ·(3 − 1)/4.
   const auto g = quatframe::geodesic_mean<double>({plus, minus}, {3, 1});
   EXPECT_TRUE(g.converged);
-  EXPECT_TRUE(same_rotation(g.mean, so3::exp(V(0, 0, theta * 2 / 4)), 4 * eps));
+  // (q₊ = (c, 0, 0, s) is the frame turned by −θ about z: Exp(−θ·z).)
+  EXPECT_TRUE(same_rotation(g.mean, so3::exp(V(0, 0, -theta * 2 / 4)), 4 * eps));
 }
 
 TEST(Mean, GeodesicIsTheKarcherMean) {
@@ -312,7 +313,8 @@ TEST(MinimalRotation, CarriesOneDirectionOntoTheOther) {
       EXPECT_LE(std::abs(phi.normalized().dot(a.normalized())), 1e-6) << i;
     }
   }
-  EXPECT_TRUE(same_rotation(quatframe::minimal_rotation(V(1, 0, 0), V(0, 1, 0)), so3::exp(V(0, 0, pi / 2)), 2 * eps));
+  // The matrix turns x onto y: coordinates turned +90° about z, the frame −90°.
+  EXPECT_TRUE(same_rotation(quatframe::minimal_rotation(V(1, 0, 0), V(0, 1, 0)), so3::exp(V(0, 0, -pi / 2)), 2 * eps));
   EXPECT_TRUE(same_rotation(quatframe::minimal_rotation(V(0, 0, 5), V(0, 0, 1)), Q(1, 0, 0, 0), 0));
 }
 
@@ -320,7 +322,7 @@ TEST(MinimalRotation, CarriesOneDirectionOntoTheOther) {
 
 TEST(Spline, MatchesScipyRotationSpline) {
   for (const auto& c : reference()["spline"]) {
-    const quatframe::RotationSpline<double> spline(numbers(c["times"]), quats(c["keys"]));
+    const quatframe::QuaternionSpline<double> spline(numbers(c["times"]), quats(c["keys"]));
     for (std::size_t i = 0; i < c["t"].size(); ++i) {
       const double t = c["t"][i].get<double>();
       // scipy iterates its angular rates only to 1e-9 (RotationSpline.TOL).
@@ -341,7 +343,7 @@ TEST(Spline, PassesThroughTheKeysWithContinuousVelocityAndAcceleration) {
     times.push_back(times.back() + 0.3 + 0.5 * (u(gen) + 1));
     keys.push_back(keys.back() * so3::exp(V(u(gen), u(gen), u(gen))));
   }
-  const quatframe::RotationSpline<double> spline(times, keys);
+  const quatframe::QuaternionSpline<double> spline(times, keys);
   EXPECT_GT(spline.iterations(), 1);
   for (std::size_t i = 0; i < times.size(); ++i) EXPECT_TRUE(same_rotation(spline.rotation(times[i]), keys[i], 1e-14)) << i;
   double h = 1e-9;  // across each key: a jump would be O(1), smooth change is O(h)
@@ -353,7 +355,7 @@ TEST(Spline, PassesThroughTheKeysWithContinuousVelocityAndAcceleration) {
   h = 1e-7;
   // ω is the derivative of the rotation: q(t + h) ≈ Exp(−ω h) ⊗ q(t) (B's velocity in B: left form).
   for (double t : {0.5, 2.0, 4.4}) {
-    const V numeric = -so3::minus(spline.rotation(t + h), spline.rotation(t - h), so3::Perturbation::left) / (2 * h);
+    const V numeric = so3::minus(spline.rotation(t + h), spline.rotation(t - h), so3::Perturbation::left) / (2 * h);
     EXPECT_TRUE(near_mat(spline.angular_velocity(t), numeric, 1e-7)) << t;
     const V dw = (spline.angular_velocity(t + h) - spline.angular_velocity(t - h)) / (2 * h);
     EXPECT_TRUE(near_mat(spline.angular_acceleration(t), dw, 1e-6)) << t;
@@ -367,11 +369,11 @@ TEST(Spline, UniformRotationIsReproduced) {
   std::vector<Q> keys;
   for (int i = 0; i < 6; ++i) {
     times.push_back(0.7 * i);
-    keys.push_back(so3::exp(V(-rate * times.back())));  // B turns at `rate` (in B): q = Exp(−ω t)
+    keys.push_back(so3::exp(V(rate * times.back())));  // B turns at `rate` (in B): q = Exp(ω t)
   }
-  const quatframe::RotationSpline<double> spline(times, keys);
+  const quatframe::QuaternionSpline<double> spline(times, keys);
   for (double t : {0.0, 0.33, 1.4, 2.9, 3.5}) {
-    EXPECT_TRUE(same_rotation(spline.rotation(t), so3::exp(V(-rate * t)), 1e-15)) << t;
+    EXPECT_TRUE(same_rotation(spline.rotation(t), so3::exp(V(rate * t)), 1e-15)) << t;
     EXPECT_TRUE(near_mat(spline.angular_velocity(t), rate, 1e-14)) << t;
     EXPECT_TRUE(near_mat(spline.angular_acceleration(t), V::Zero(), 1e-13)) << t;
   }
@@ -384,12 +386,12 @@ TEST(Spline, IsScaleFreeInTime) {
   const std::vector<double> times = {0, 0.4, 1.0, 1.9};
   const std::vector<Q> keys = {so3::exp(V(0.1, 0, 0)), so3::exp(V(0.3, 0.4, 0)), so3::exp(V(0.2, 0.9, -0.3)),
                                so3::exp(V(-0.2, 1.1, 0.1))};
-  const quatframe::RotationSpline<double> unit(times, keys);
+  const quatframe::QuaternionSpline<double> unit(times, keys);
   for (double scale : {1e-300, 1e300}) {
     std::vector<double> scaled;
     scaled.reserve(times.size());
     for (double t : times) scaled.push_back(t * scale);
-    const quatframe::RotationSpline<double> spline(scaled, keys);
+    const quatframe::QuaternionSpline<double> spline(scaled, keys);
     for (double t : {0.0, 0.2, 0.7, 1.9}) {
       EXPECT_TRUE(same_rotation(spline.rotation(t * scale), unit.rotation(t), 1e-14)) << scale << " " << t;
       EXPECT_TRUE(near_mat(V(spline.angular_velocity(t * scale) * scale), unit.angular_velocity(t), 1e-13));
@@ -398,7 +400,7 @@ TEST(Spline, IsScaleFreeInTime) {
 }
 
 TEST(Spline, BadInputIsRejected) {
-  using S = quatframe::RotationSpline<double>;
+  using S = quatframe::QuaternionSpline<double>;
   const Q id(1, 0, 0, 0);
   EXPECT_EQ(code_of([&] { S({0}, {id}); }), ErrorCode::too_few);
   EXPECT_EQ(code_of([&] { S({0, 1}, {id}); }), ErrorCode::too_few);

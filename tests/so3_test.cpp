@@ -77,19 +77,29 @@ TEST(So3, HatAndVee) {
   EXPECT_TRUE(near_mat(so3::vee(m), v, 1e-18));
 }
 
-TEST(So3, ExpIsTheMatrixExponential) {
+TEST(So3, ExpIsTheMatrixExponentialOfMinusHat) {
+  // The frame turned by φ: coordinates turn by −φ, so the matrix is exp(−[φ]×).
   for (const V3& phi : tangent_cases()) {
-    const M3 reference = so3::hat(phi).exp();  // Eigen's Padé / scaling-and-squaring
+    const M3 reference = M3(-so3::hat(phi)).exp();  // Eigen's Padé / scaling-and-squaring
     EXPECT_TRUE(near_mat(so3::exp_matrix(phi), reference, 4e-18)) << phi.transpose();
     const Eigen::Vector3d phid = phi.cast<double>();
     EXPECT_TRUE(near_mat(so3::exp_matrix(phid), reference.cast<double>(), 8e-16)) << phi.transpose();
   }
 }
 
-TEST(So3, ExpInTheFrameSenseIsTheRotationVectorNegated) {
+TEST(So3, ExpIsTheRotationVectorOfTheSeed) {
+  // One tangent convention: Exp is quaternion_from_rotation_vector, Log is
+  // rotation_vector_from_quaternion, and the seed's ① (B is A turned by θ about n) is Exp(θ·n).
   for (const V3& phi : tangent_cases()) {
-    EXPECT_TRUE(same_rotation(so3::exp(phi), quatframe::quaternion_from_rotation_vector(V3(-phi)), 1e-18));
+    EXPECT_TRUE(same_rotation(so3::exp(phi), quatframe::quaternion_from_rotation_vector(phi), 1e-18));
   }
+  for (const Quaternion<LD>& q : rotation_cases()) {
+    const V3 phi = so3::log(q);
+    if (phi.norm() > pi - 1e-9L) continue;  // ±axis at π
+    EXPECT_TRUE(near_mat(phi, quatframe::rotation_vector_from_quaternion(q), 2e-18)) << phi.transpose();
+  }
+  const LD c = std::sqrt(0.5L);
+  EXPECT_TRUE(same_rotation(so3::exp(V3(0, 0, pi / 2)), Quaternion<LD>(c, 0, 0, -c), 1e-19));
 }
 
 TEST(So3, LogInvertsExpToTheLastBits) {
@@ -113,7 +123,7 @@ TEST(So3, LogAgreesWithAxisAngleAndIgnoresTheSign) {
     EXPECT_TRUE(near_mat(so3::log(Quaternion<LD>(-q)), phi, 1e-18));
     const auto aa = quatframe::axis_angle_from_quaternion(q);
     if (aa.angle > 1e-15L && aa.angle < pi - 1e-6L) {
-      EXPECT_TRUE(near_mat(phi, V3(-aa.angle * aa.axis), 1e-17)) << phi.transpose();
+      EXPECT_TRUE(near_mat(phi, V3(aa.angle * aa.axis), 1e-17)) << phi.transpose();
     }
   }
   // Exactly a half turn: the norm is π.
@@ -275,14 +285,14 @@ TEST(So3AutoDiff, JacobiansAgreeWithTheClosedForms) {
 }
 
 TEST(So3AutoDiff, ExpAndLogAreDifferentiableAtTheIdentity) {
-  // d Exp(φ)/dφ at 0: w has zero gradient, the vector part ½·I; d Log/d(vector part) at 1: 2·I.
+  // d Exp(φ)/dφ at 0: w has zero gradient, the vector part −½·I; d Log/d(vector part) at 1: −2·I.
   const AV3 d = variables(Eigen::Vector3d::Zero());
   const Quaternion<AD> e = so3::exp(d);
   EXPECT_EQ(e.w().value(), 1.0);
   EXPECT_TRUE(near_mat(e.w().derivatives(), Eigen::Vector3d::Zero(), 0));
-  EXPECT_TRUE(near_mat(derivatives(e.vec()), 0.5 * Eigen::Matrix3d::Identity(), 0));
+  EXPECT_TRUE(near_mat(derivatives(e.vec()), -0.5 * Eigen::Matrix3d::Identity(), 0));
   const Quaternion<AD> q(AD(1.0), d(0), d(1), d(2));
-  EXPECT_TRUE(near_mat(derivatives(so3::log(q)), 2 * Eigen::Matrix3d::Identity(), 0));
+  EXPECT_TRUE(near_mat(derivatives(so3::log(q)), -2 * Eigen::Matrix3d::Identity(), 0));
   // Jr at 0 through autodiff has finite derivatives too.
   const Eigen::Matrix<AD, 3, 3> j = so3::right_jacobian(d);
   for (int r = 0; r < 3; ++r)

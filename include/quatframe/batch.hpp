@@ -19,7 +19,9 @@
 
 #include "detail/batch_kernels.hpp"
 #include "euler.hpp"
+#include "frame_rotation.hpp"
 #include "matrix.hpp"
+#include "transform.hpp"
 
 namespace quatframe {
 
@@ -96,8 +98,8 @@ void euler_from_quaternions(const T* q_wxyz, T* angles, std::size_t n, EulerSequ
                                               lock_tolerance);
 }
 
-/// out[i] = a[i] ⊗ b[i] for n pairs of quaternions (4n each, scalar first): with a[i] = ^A_B q and
-/// b[i] = ^B_C q, out[i] = ^A_C q. `out` may be `a` or `b`. Not renormalised (a batch of products
+/// out[i] = a[i] ⊗ b[i] for n pairs of quaternions (4n each, scalar first): with a[i] = ^B_C q and
+/// b[i] = ^A_B q, out[i] = ^A_C q (the seed's order, right to left). `out` may be `a` or `b`. Not renormalised (a batch of products
 /// of unit quaternions is unit to a few ε; FrameRotation's product renormalises).
 void compose_rotations(const double* a_wxyz, const double* b_wxyz, double* out_wxyz, std::size_t n) noexcept;
 void compose_rotations(const float* a_wxyz, const float* b_wxyz, float* out_wxyz, std::size_t n) noexcept;
@@ -212,6 +214,82 @@ void transform_columns(const Eigen::MatrixBase<DerivedQ>& quaternions,
     const auto c = q_wxyz.col(i);
     out.col(i) = transform(Quaternion<T>(c(0), c(1), c(2), c(3)), Vector3<T>(in.col(i)));
   }
+}
+
+// ---- Typed forms: arrays of FrameVector and FrameRotation (a pointer and a count, as a span) ----
+// The frames are checked at compile time; the data go to the same kernels without a copy
+// (FrameVector<F, K, T> is laid out as three T, FrameRotation as four: asserted below).
+
+namespace detail {
+template <typename T, typename F, typename K>
+const T* coords_of(const FrameVector<F, K, T>* v) noexcept {
+  static_assert(sizeof(FrameVector<F, K, T>) == 3 * sizeof(T) && std::is_standard_layout_v<FrameVector<F, K, T>>,
+                "quatframe: FrameVector is expected to be three scalars");
+  return reinterpret_cast<const T*>(v);  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast): layout asserted
+}
+template <typename T, typename F, typename K>
+T* coords_of(FrameVector<F, K, T>* v) noexcept {
+  return const_cast<T*>(coords_of(static_cast<const FrameVector<F, K, T>*>(v)));  // NOLINT
+}
+template <typename T, typename To, typename From>
+const T* wxyz_of(const FrameRotation<To, From, T>* r) noexcept {
+  static_assert(sizeof(FrameRotation<To, From, T>) == 4 * sizeof(T) &&
+                    std::is_standard_layout_v<FrameRotation<To, From, T>>,
+                "quatframe: FrameRotation is expected to be four scalars (w x y z)");
+  return reinterpret_cast<const T*>(r);  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast): layout asserted
+}
+}  // namespace detail
+
+/// out[i] = rotation · in[i] for n points or directions of From, written as To. `in` and `out`
+/// may be one array only when From and To are the same type.
+template <typename To, typename From, typename T, typename FIn, typename FOut, typename KIn, typename KOut>
+void transform_vectors(const FrameRotation<To, From, T>& rotation, const FrameVector<FIn, KIn, T>* in,
+                       FrameVector<FOut, KOut, T>* out, std::size_t n) noexcept {
+  static_assert(std::is_same_v<FIn, From>, "quatframe: the input vectors are not in the rotation's From frame");
+  static_assert(std::is_same_v<FOut, To>, "quatframe: the output vectors are not in the rotation's To frame");
+  static_assert(std::is_same_v<KIn, KOut>, "quatframe: a rotation keeps a point a point and a direction a direction");
+  transform_vectors(rotation.quaternion(), detail::coords_of(in), detail::coords_of(out), n);
+}
+
+/// out[i] = transform · in[i]: points are rotated and moved, directions only rotated.
+template <typename To, typename From, typename T, typename FIn, typename FOut, typename KIn, typename KOut>
+void transform_vectors(const FrameTransform<To, From, T>& transform, const FrameVector<FIn, KIn, T>* in,
+                       FrameVector<FOut, KOut, T>* out, std::size_t n) noexcept {
+  static_assert(std::is_same_v<FIn, From>, "quatframe: the input vectors are not in the transform's From frame");
+  static_assert(std::is_same_v<FOut, To>, "quatframe: the output vectors are not in the transform's To frame");
+  static_assert(std::is_same_v<KIn, KOut>, "quatframe: a transform keeps a point a point and a direction a direction");
+  transform_vectors(transform.rigid_transform().rotation, detail::coords_of(in), detail::coords_of(out), n);
+  if constexpr (std::is_same_v<KIn, point_kind>) {
+    T* o = detail::coords_of(out);
+    const Vector3<T>& t = transform.rigid_transform().translation;
+    for (std::size_t i = 0; i < n; ++i) {
+      o[3 * i] += t.x();
+      o[3 * i + 1] += t.y();
+      o[3 * i + 2] += t.z();
+    }
+  }
+}
+
+/// out[i] = a[i] · b[i] for FrameRotation<C, B> and FrameRotation<B, A>: out[i] is
+/// FrameRotation<C, A>. Each product is unit to a few ε (one product, not renormalised).
+template <typename C, typename B, typename B2, typename A, typename C2, typename A2, typename T>
+void compose_rotations(const FrameRotation<C, B, T>* a, const FrameRotation<B2, A, T>* b,
+                       FrameRotation<C2, A2, T>* out, std::size_t n) noexcept {
+  static_assert(std::is_same_v<B, B2>,
+                "quatframe: frames do not chain: a[i] is FrameRotation<C, B> and b[i] FrameRotation<B, A>");
+  static_assert(!std::is_same_v<B, B2> || (std::is_same_v<C, C2> && std::is_same_v<A, A2>),
+                "quatframe: the output is FrameRotation<C, A> for a[i] of <C, B> and b[i] of <B, A>");
+  compose_rotations(detail::wxyz_of(a), detail::wxyz_of(b),
+                    const_cast<T*>(detail::wxyz_of(static_cast<const FrameRotation<C2, A2, T>*>(out))),  // NOLINT
+                    n);
+}
+
+/// Euler angles of n FrameRotation<To, From> (angles: 3n), as euler_from_quaternions.
+template <typename To, typename From, typename T>
+void euler_from_rotations(const FrameRotation<To, From, T>* rotations, T* angles, std::size_t n, EulerSequence sequence,
+                          EulerFrame frame, bool* gimbal_locks = nullptr,
+                          T lock_tolerance = gimbal_lock_tolerance<T>()) noexcept {
+  euler_from_quaternions(detail::wxyz_of(rotations), angles, n, sequence, frame, gimbal_locks, lock_tolerance);
 }
 
 }  // namespace quatframe

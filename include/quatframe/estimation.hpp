@@ -1,9 +1,10 @@
 // quatframe estimation: rotation averaging (Eigen's eigenvalue solver), Wahba alignment (its
-// SVD) and the C² rotation spline (its sparse LU), with the core they build on. Header-only;
-// CMake target quatframe::quatframe.
+// SVD) and the C² rotation spline (its sparse LU), untyped and typed (frame_estimation.hpp), with
+// the core they build on. Header-only; CMake target quatframe::quatframe.
 #pragma once
 
 #include "alignment.hpp"
 #include "averaging.hpp"
 #include "core.hpp"
+#include "frame_estimation.hpp"
 #include "spline.hpp"

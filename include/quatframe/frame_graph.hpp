@@ -6,12 +6,33 @@
 #include <deque>
 #include <map>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "interpolation.hpp"
 #include "transform.hpp"
 
 namespace quatframe {
+
+namespace detail {
+template <typename Tag, typename = void>
+struct has_frame_name : std::false_type {};
+template <typename Tag>
+struct has_frame_name<Tag, std::void_t<decltype(std::string(Tag::name))>> : std::true_type {};
+
+/// The run-time name of a frame tag: its static member `name`.
+template <typename Tag>
+std::string frame_name() {
+  static_assert(has_frame_name<Tag>::value,
+                "quatframe: a frame tag used with the frame graph carries its run-time name: "
+                "struct Base { static constexpr const char* name = \"base\"; };");
+  if constexpr (has_frame_name<Tag>::value) {
+    return std::string(Tag::name);
+  } else {
+    return {};
+  }
+}
+}  // namespace detail
 
 /// What a lookup may do beyond a moving frame's data.
 enum class Extrapolation {
@@ -131,6 +152,40 @@ class BasicFrameGraph {
   [[nodiscard]] Transform lookup(const std::string& target, const std::string& source) const {
     return lookup_impl(target, source, nullptr, Extrapolation::refuse);
   }
+  // Typed forms, for frame tags that carry their run-time name (`static constexpr const char*
+  // name = "base";`): the names come from the tags, the results are FrameTransform<To, From>.
+
+  /// Adds the static frame Child under Parent from the pose FrameTransform<Parent, Child> (it
+  /// carries Child coordinates into Parent). Throws as add_frame.
+  template <typename Parent, typename Child>
+  void add_frame(const FrameTransform<Parent, Child, T>& parent_from_child, const T& tol = default_tolerance<T>()) {
+    add_frame(detail::frame_name<Child>(), detail::frame_name<Parent>(), parent_from_child.rigid_transform(), tol);
+  }
+  /// Records the pose FrameTransform<Parent, Child> of the moving frame Child at `time`; Parent must
+  /// be the parent the graph has for it (Error(unknown_frame) otherwise). Throws as add_sample.
+  template <typename Parent, typename Child>
+  void add_sample(const T& time, const FrameTransform<Parent, Child, T>& parent_from_child,
+                  const T& tol = default_tolerance<T>()) {
+    const std::string child = detail::frame_name<Child>();
+    const std::string parent_name = detail::frame_name<Parent>();
+    if (node(child).parent != parent_name) {
+      ::quatframe::detail::raise(ErrorCode::unknown_frame, "frame '" + child + "' has parent '" + node(child).parent +
+                                                               "', not '" + parent_name + "'");
+    }
+    add_sample(child, time, parent_from_child.rigid_transform(), tol);
+  }
+  /// FrameTransform<To, From>: carries From coordinates into To. Throws as lookup(target, source).
+  template <typename To, typename From>
+  [[nodiscard]] FrameTransform<To, From, T> lookup() const {
+    return FrameTransform<To, From, T>::from_rigid_transform(lookup(detail::frame_name<To>(), detail::frame_name<From>()));
+  }
+  /// The same at `time`. Throws as lookup(target, source, time, extrapolation).
+  template <typename To, typename From>
+  [[nodiscard]] FrameTransform<To, From, T> lookup(const T& time, Extrapolation extrapolation = Extrapolation::refuse) const {
+    return FrameTransform<To, From, T>::from_rigid_transform(
+        lookup(detail::frame_name<To>(), detail::frame_name<From>(), time, extrapolation));
+  }
+
   /// The same at `time`, interpolating moving frames (slerp for rotation, linear for origin)
   /// and refusing times outside their data unless `extrapolation` allows it.
   [[nodiscard]] Transform lookup(const std::string& target, const std::string& source, const T& time,

@@ -6,9 +6,11 @@
 #include "axis_angle.hpp"
 #include "distance.hpp"
 #include "euler.hpp"
+#include "frame_vector.hpp"
 #include "matrix.hpp"
 #include "random.hpp"
 #include "rodrigues.hpp"
+#include "so3.hpp"
 #include "unit_quaternion.hpp"
 
 namespace quatframe {
@@ -28,6 +30,20 @@ constexpr void refuse_other_frames() {
                 "frames; compose or invert until the frames are the ones named");
   static_assert(!same_frames || std::is_same_v<T, U>,
                 "quatframe: the scalar types differ: use .cast<U>(), quatframe does not narrow or widen silently");
+}
+
+/// The perturbation form a tangent written in frame F stands for on a FrameRotation<To, From>:
+/// F = To is so3's left form, F = From the right form; one quatframe message for anything else.
+template <typename To, typename From, typename F>
+constexpr so3::Perturbation tangent_form() {
+  constexpr bool known = std::is_same_v<F, To> || std::is_same_v<F, From>;
+  static_assert(known,
+                "quatframe: a tangent of FrameRotation<To, From> is written in To (so3's left form) or in From (the "
+                "right form), not in a third frame: carry it into To or From first");
+  static_assert(!known || !std::is_same_v<To, From>,
+                "quatframe: To and From are the same type, so the tangent's frame does not say the form: use "
+                "so3::plus / so3::minus on quaternion() with an explicit so3::Perturbation");
+  return std::is_same_v<F, To> ? so3::Perturbation::left : so3::Perturbation::right;
 }
 }  // namespace detail
 
@@ -204,6 +220,83 @@ class FrameRotation {
     return FrameRotation<To, From, U>::from_unit_quaternion_unchecked(q_.template cast<U>());
   }
 
+  // ---- The calculus, typed (so3.hpp's one tangent convention; docs/calculus.md) ----
+  // A tangent of FrameRotation<To, From> is a Tangent<To> or a Tangent<From> (Direction): the
+  // turn of the To frame, written in To coordinates (so3's left form; for ^G_B q of a body, the
+  // body-frame angular velocity) or in From coordinates (the right form). The tangent's frame
+  // chooses the form, so the two cannot be confused; a tangent of a third frame does not compile.
+  // Jacobians are Jacobian<Out, In> between the frames the tangents are written in. No input is
+  // checked (inner-loop functions); results are renormalised, so the class invariant holds.
+
+  /// To is From turned by φ: the rotation vector, written in To or From (its coordinates are the
+  /// same in both: it is the axis). Exp of so3; as from_rotation_vector without its finiteness check.
+  template <typename F>
+  [[nodiscard]] static FrameRotation exp(const Tangent<F, T>& phi) {
+    static_assert(std::is_same_v<F, To> || std::is_same_v<F, From>,
+                  "quatframe: the rotation vector of FrameRotation<To, From> is written in To or From, not in a "
+                  "third frame");
+    return FrameRotation(so3::exp(phi.coords()));
+  }
+  /// The rotation vector that turns From into To, written in F (To or From; the same numbers),
+  /// norm in [0, π]: Log of so3, to_rotation_vector typed.
+  template <typename F>
+  [[nodiscard]] Tangent<F, T> log() const {
+    static_assert(std::is_same_v<F, To> || std::is_same_v<F, From>,
+                  "quatframe: the rotation vector of FrameRotation<To, From> is written in To or From, not in a "
+                  "third frame");
+    return Tangent<F, T>(so3::log(q_));
+  }
+  /// log<F>() and d log / d self, with self perturbed in F's form.
+  template <typename F>
+  [[nodiscard]] Tangent<F, T> log(Jacobian<F, F, T>& J_out_self) const {
+    Vector3<T> phi = so3::log(q_, detail::tangent_form<To, From, F>(), J_out_self.matrix());
+    return Tangent<F, T>(phi);
+  }
+  /// self ⊕ φ: the To frame turned further by φ, φ written in To (left form, Exp(φ) ⊗ self) or in
+  /// From (right form, self ⊗ Exp(φ)).
+  template <typename F>
+  [[nodiscard]] FrameRotation plus(const Tangent<F, T>& phi) const {
+    return FrameRotation(renormalized(so3::plus(q_, phi.coords(), detail::tangent_form<To, From, F>())));
+  }
+  /// self ⊕ φ with d out / d self and d out / d φ (both in F's form).
+  template <typename F>
+  [[nodiscard]] FrameRotation plus(const Tangent<F, T>& phi, Jacobian<F, F, T>& J_out_self,
+                                   Jacobian<F, F, T>& J_out_phi) const {
+    return FrameRotation(renormalized(
+        so3::plus(q_, phi.coords(), detail::tangent_form<To, From, F>(), J_out_self.matrix(), J_out_phi.matrix())));
+  }
+  /// self ⊖ x, written in F: the turn of the To frame from x to self (x.plus(self.minus<F>(x)) is
+  /// self). F = To: Log(self ⊗ x⁻¹); F = From: Log(x⁻¹ ⊗ self).
+  template <typename F>
+  [[nodiscard]] Tangent<F, T> minus(const FrameRotation& x) const {
+    return Tangent<F, T>(so3::minus(q_, x.q_, detail::tangent_form<To, From, F>()));
+  }
+  /// self ⊖ x with d out / d self and d out / d x (in F's form).
+  template <typename F>
+  [[nodiscard]] Tangent<F, T> minus(const FrameRotation& x, Jacobian<F, F, T>& J_out_self,
+                                    Jacobian<F, F, T>& J_out_x) const {
+    return Tangent<F, T>(
+        so3::minus(q_, x.q_, detail::tangent_form<To, From, F>(), J_out_self.matrix(), J_out_x.matrix()));
+  }
+  /// ^To v = self · ^From v, with d out / d self (self perturbed in F's form) and d out / d v.
+  template <typename F, typename K>
+  [[nodiscard]] FrameVector<To, K, T> act(const FrameVector<From, K, T>& v, Jacobian<To, F, T>& J_out_self,
+                                          Jacobian<To, From, T>& J_out_v) const {
+    return FrameVector<To, K, T>(
+        so3::act(q_, v.coords(), detail::tangent_form<To, From, F>(), J_out_self.matrix(), J_out_v.matrix()));
+  }
+  /// The inverse, with d out / d self: self perturbed in F's form gives the inverse perturbed in
+  /// the same form, its tangent in G (right form: From → the inverse's From, which is To; left:
+  /// To → From).
+  template <typename G, typename F>
+  [[nodiscard]] FrameRotation<From, To, T> inverse(Jacobian<G, F, T>& J_out_self) const {
+    constexpr so3::Perturbation form = detail::tangent_form<To, From, F>();
+    static_assert(std::is_same_v<G, std::conditional_t<std::is_same_v<F, To>, From, To>>,
+                  "quatframe: the inverse's tangent is written in the other frame: Jacobian<To, From> for the "
+                  "right form, Jacobian<From, To> for the left");
+    return FrameRotation<From, To, T>::from_unit_quaternion_unchecked(so3::inverse(q_, form, J_out_self.matrix()));
+  }
+
   /// For code that already holds a unit ^From_To q (a hot path): no check at all. A non-unit
   /// q breaks the class invariant and every result after it.
   [[nodiscard]] static FrameRotation from_unit_quaternion_unchecked(const Quaternion<T>& q_From_To) {
@@ -225,6 +318,27 @@ template <typename To, typename From, typename T>
 template <typename To, typename From, typename T>
 [[nodiscard]] bool is_approx(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b, const T& angle_tolerance) {
   return angular_distance(a, b) <= angle_tolerance;
+}
+
+/// a ⊗ b (FrameRotation<C, B> · FrameRotation<B, A>) with d out / d a and d out / d b. The
+/// Jacobians' frames choose the form: right (tangents in the From frames) Jacobian<A, B> and
+/// Jacobian<A, A>; left (tangents in the To frames) Jacobian<C, C> and Jacobian<C, B>.
+template <typename C, typename B, typename A, typename T, typename FOa, typename FA, typename FOb, typename FB>
+[[nodiscard]] FrameRotation<C, A, T> compose(const FrameRotation<C, B, T>& a, const FrameRotation<B, A, T>& b,
+                                             Jacobian<FOa, FA, T>& J_out_a, Jacobian<FOb, FB, T>& J_out_b) {
+  constexpr bool right =
+      std::is_same_v<FOa, A> && std::is_same_v<FOb, A> && std::is_same_v<FA, B> && std::is_same_v<FB, A>;
+  constexpr bool left =
+      std::is_same_v<FOa, C> && std::is_same_v<FOb, C> && std::is_same_v<FA, C> && std::is_same_v<FB, B>;
+  static_assert(right || left,
+                "quatframe: compose's Jacobians name the tangent frames of one form: Jacobian<A, B> and "
+                "Jacobian<A, A> (right: From frames) or Jacobian<C, C> and Jacobian<C, B> (left: To frames)");
+  static_assert(!(right && left),
+                "quatframe: the frames coincide, so the Jacobians do not say the form: use so3::compose on the "
+                "quaternions with an explicit so3::Perturbation");
+  const so3::Perturbation form = right ? so3::Perturbation::right : so3::Perturbation::left;
+  return FrameRotation<C, A, T>::from_unit_quaternion_unchecked(
+      renormalized(so3::compose(a.quaternion(), b.quaternion(), form, J_out_a.matrix(), J_out_b.matrix())));
 }
 
 }  // namespace quatframe

@@ -2,22 +2,27 @@
 // optimisation — hat/vee, Exp/Log, the left and right Jacobians, ⊕/⊖ in both perturbation forms,
 // and the Jacobians of compose, inverse and transform-a-vector (manif's J_out_in style).
 //
-// The convention, once (docs/calculus.md has it at length):
-//  * The group is the unit quaternions under the seed's Hamilton product, each standing for its
-//    matrix M = matrix_from_quaternion(q) (for a frame rotation ^A_B q, the matrix that carries
-//    A coordinates to B coordinates). Products compose as matrices do: M(a ⊗ b) = M(a)·M(b).
-//  * A tangent vector φ ∈ R³ is a Lie-algebra vector: Exp(φ) is the quaternion whose matrix is
-//    the matrix exponential exp([φ]×), i.e. (cos θ/2, sin(θ/2)·φ/θ) with θ = ‖φ‖. In the seed's
-//    frame sense (axis_angle.hpp) that is quaternion_from_rotation_vector(−φ): the frame turned by
-//    −φ. Log is its inverse, with ‖Log q‖ ∈ [0, π].
-//  * Perturbation::right: x ⊕ φ = x ⊗ Exp(φ), y ⊖ x = Log(x⁻¹ ⊗ y). For x = ^A_B q the tangent
-//    vector is in the coordinates of A, the From frame (it acts on A coordinates first).
-//    Perturbation::left: x ⊕ φ = Exp(φ) ⊗ x, y ⊖ x = Log(y ⊗ x⁻¹): the tangent vector is in the
-//    coordinates of B, the To frame. (For ^G_B q of a body B in a global frame G, "left" is the
-//    body-frame error a gyroscope sees — the opposite of Solà's naming, whose R carries body to
-//    world.)
+// The convention, once (docs/calculus.md has it in one table, used by the whole library):
+//  * The group is the unit quaternions under the seed's Hamilton product: frame rotations
+//    ^A_B q, each carrying A coordinates to B (matrix M = matrix_from_quaternion(q)). Products
+//    compose as matrices do: M(a ⊗ b) = M(a)·M(b).
+//  * A tangent vector φ ∈ R³ is a rotation vector in the seed's frame sense, the same as
+//    everywhere else in quatframe (axis_angle.hpp, to_rotation_vector, angular velocities):
+//    Exp(φ) = quaternion_from_rotation_vector(φ) = (cos θ/2, −sin(θ/2)·φ/θ), θ = ‖φ‖, "the frame
+//    turned by θ about φ/θ"; its matrix is exp(−[φ]×). Log is its inverse, with ‖Log q‖ ∈ [0, π]:
+//    Log(q) = rotation_vector_from_quaternion(q).
+//  * Both perturbation forms turn the To frame by φ; they differ in the frame whose coordinates
+//    φ is written in. For x = ^A_B q:
+//    Perturbation::left:  x ⊕ φ = Exp(φ) ⊗ x, y ⊖ x = Log(y ⊗ x⁻¹): B turned by φ given in B
+//      (the To frame) — for ^G_B q of a body B, the body-frame angular velocity a gyroscope reads.
+//    Perturbation::right: x ⊕ φ = x ⊗ Exp(φ), y ⊖ x = Log(x⁻¹ ⊗ y): B turned by φ given in A
+//      (the From frame) — for ^G_B q, the angular velocity in the global frame.
+//    The two are related by the adjoint: x ⊗ Exp(φ) = Exp(M(x)·φ) ⊗ x.
 //  * A Jacobian J_out_in is the 3×3 matrix with f(x ⊕ δ) ⊖ f(x) ≈ J·δ, using the chosen form's ⊕
-//    and ⊖ on every group-valued input and output, and plain + and − on vectors.
+//    and ⊖ on every group-valued input and output, and plain + and − on vectors. Because Exp(φ)
+//    is the matrix exponential of −[φ]×, the closed forms of Jr and Jl are those of the
+//    literature (Solà, Barfoot) with their names exchanged: right_jacobian(φ) here is the
+//    literature's Jl(φ) = Jr(−φ).
 //
 // All functions are templates on the scalar and work with float, double, long double and
 // automatic-differentiation scalars (Eigen's AutoDiffScalar, ceres' Jet): small angles take
@@ -191,8 +196,9 @@ template <typename T>
 
 }  // namespace detail
 
-/// Exp(φ): the unit quaternion (cos θ/2, sin(θ/2)·φ/θ), θ = ‖φ‖, whose matrix is exp([φ]×).
-/// In the seed's frame sense, quaternion_from_rotation_vector(−φ). Exact at and near φ = 0.
+/// Exp(φ): the unit quaternion (cos θ/2, −sin(θ/2)·φ/θ), θ = ‖φ‖, of the frame turned by φ —
+/// quaternion_from_rotation_vector(φ) without its input check; its matrix is exp(−[φ]×). Exact
+/// at and near φ = 0 (and differentiable there for automatic-differentiation scalars).
 template <typename T>
 [[nodiscard]] Quaternion<T> exp(const Vector3<T>& phi) {
   using std::cos;
@@ -203,15 +209,16 @@ template <typename T>
     const T y = x / T(4);  // (θ/2)²
     const T c = T(1) - y / T(2) * (T(1) - y / T(12) * (T(1) - y / T(30)));
     const T s_over_t = (T(1) - y / T(6) * (T(1) - y / T(20) * (T(1) - y / T(42)))) / T(2);  // sin(θ/2)/θ
-    return Quaternion<T>(c, s_over_t * phi);
+    return Quaternion<T>(c, (-s_over_t) * phi);
   }
   const T t = sqrt(x);
-  return Quaternion<T>(cos(t / T(2)), (sin(t / T(2)) / t) * phi);
+  return Quaternion<T>(cos(t / T(2)), (-sin(t / T(2)) / t) * phi);
 }
 
 /// Log(q): the tangent vector φ with Exp(φ) = ±q and ‖φ‖ ∈ [0, π], for a unit q (not checked;
-/// the result is that of q/‖q‖). q and −q give the same φ. Exact for tiny angles and near π
-/// (through atan2; at exactly π the axis keeps the sign of q's vector part with w ≥ 0).
+/// the result is that of q/‖q‖) — rotation_vector_from_quaternion(q). q and −q give the same φ.
+/// Exact for tiny angles and near π (through atan2; at exactly π the axis is minus q's vector
+/// part with w ≥ 0).
 template <typename T>
 [[nodiscard]] Vector3<T> log(const Quaternion<T>& q) {
   using std::atan2;
@@ -225,49 +232,52 @@ template <typename T>
     const T t2 = s2 / w2;  // tan²(θ/2)
     const T atan_ratio =
         T(1) - t2 * (T(1) / T(3) - t2 * (T(1) / T(5) - t2 * (T(1) / T(7) - t2 / T(9))));  // atan t / t
-    return (T(2) * atan_ratio / w) * v;
+    return (T(-2) * atan_ratio / w) * v;
   }
   const T s = sqrt(s2);
-  return (T(2) * atan2(s, w) / s) * v;
+  return (T(-2) * atan2(s, w) / s) * v;
 }
 
-/// Exp(φ) as a rotation matrix, exp([φ]×).
+/// Exp(φ) as a rotation matrix, exp(−[φ]×).
 template <typename T>
 [[nodiscard]] Matrix3<T> exp_matrix(const Vector3<T>& phi) {
   return matrix_from_quaternion(so3::exp(phi));
 }
 
-/// The right Jacobian Jr(φ) = I − (1−cos θ)/θ²·[φ]× + (θ−sin θ)/θ³·[φ]×²: Exp(φ + δ) ≈
-/// Exp(φ) ⊗ Exp(Jr(φ)·δ). It maps the rate of φ to the angular velocity in the right form.
+/// The right Jacobian Jr(φ) = I + (1−cos θ)/θ²·[φ]× + (θ−sin θ)/θ³·[φ]×²: Exp(φ + δ) ≈
+/// Exp(φ) ⊗ Exp(Jr(φ)·δ). It maps the rate of φ to the angular velocity in the right form
+/// (From-frame coordinates). (The literature's Jl, see the file comment.)
 template <typename T>
 [[nodiscard]] Matrix3<T> right_jacobian(const Vector3<T>& phi) {
-  const T x = phi.squaredNorm();
-  const Matrix3<T> k = hat(phi);
-  return Matrix3<T>::Identity() - detail::one_minus_cos_over_sq(x) * k + detail::theta_minus_sin_over_cube(x) * (k * k);
-}
-
-/// The left Jacobian Jl(φ) = Jr(−φ): Exp(φ + δ) ≈ Exp(Jl(φ)·δ) ⊗ Exp(φ).
-template <typename T>
-[[nodiscard]] Matrix3<T> left_jacobian(const Vector3<T>& phi) {
   const T x = phi.squaredNorm();
   const Matrix3<T> k = hat(phi);
   return Matrix3<T>::Identity() + detail::one_minus_cos_over_sq(x) * k + detail::theta_minus_sin_over_cube(x) * (k * k);
 }
 
-/// Jr(φ)⁻¹ = I + ½[φ]× + (1/θ² − (1+cos θ)/(2θ sin θ))·[φ]×², in closed form; finite for θ < 2π.
+/// The left Jacobian Jl(φ) = Jr(−φ) = I − (1−cos θ)/θ²·[φ]× + (θ−sin θ)/θ³·[φ]×²: Exp(φ + δ) ≈
+/// Exp(Jl(φ)·δ) ⊗ Exp(φ). It maps the rate of φ to the angular velocity in the left form
+/// (To-frame coordinates: what a gyroscope in the To frame reads).
+template <typename T>
+[[nodiscard]] Matrix3<T> left_jacobian(const Vector3<T>& phi) {
+  const T x = phi.squaredNorm();
+  const Matrix3<T> k = hat(phi);
+  return Matrix3<T>::Identity() - detail::one_minus_cos_over_sq(x) * k + detail::theta_minus_sin_over_cube(x) * (k * k);
+}
+
+/// Jr(φ)⁻¹ = I − ½[φ]× + (1/θ² − (1+cos θ)/(2θ sin θ))·[φ]×², in closed form; finite for θ < 2π.
 template <typename T>
 [[nodiscard]] Matrix3<T> right_jacobian_inverse(const Vector3<T>& phi) {
   const T x = phi.squaredNorm();
   const Matrix3<T> k = hat(phi);
-  return Matrix3<T>::Identity() + k / T(2) + detail::inverse_jacobian_coefficient(x) * (k * k);
+  return Matrix3<T>::Identity() - k / T(2) + detail::inverse_jacobian_coefficient(x) * (k * k);
 }
 
-/// Jl(φ)⁻¹ = Jr(−φ)⁻¹ = I − ½[φ]× + (1/θ² − (1+cos θ)/(2θ sin θ))·[φ]×².
+/// Jl(φ)⁻¹ = Jr(−φ)⁻¹ = I + ½[φ]× + (1/θ² − (1+cos θ)/(2θ sin θ))·[φ]×².
 template <typename T>
 [[nodiscard]] Matrix3<T> left_jacobian_inverse(const Vector3<T>& phi) {
   const T x = phi.squaredNorm();
   const Matrix3<T> k = hat(phi);
-  return Matrix3<T>::Identity() - k / T(2) + detail::inverse_jacobian_coefficient(x) * (k * k);
+  return Matrix3<T>::Identity() + k / T(2) + detail::inverse_jacobian_coefficient(x) * (k * k);
 }
 
 /// The adjoint Ad(q) = M(q): Exp(Ad(q)·φ) = q ⊗ Exp(φ) ⊗ q⁻¹. It turns a right-form tangent
@@ -329,13 +339,14 @@ Quaternion<T> inverse(const Quaternion<T>& a, Perturbation form, Matrix3<T>& J_o
 }
 
 /// M(q)·v (for q = ^A_B q: ^A v carried to ^B v) with J_out_q and J_out_v = M(q):
-/// J_out_q = −M(q)·[v]× in the right form, −[M(q)·v]× in the left.
+/// J_out_q = M(q)·[v]× in the right form, [M(q)·v]× in the left (turning the frame by δ turns
+/// the coordinates of a fixed vector by −δ).
 template <typename T>
 Vector3<T> act(const Quaternion<T>& q, const Vector3<T>& v, Perturbation form, Matrix3<T>& J_out_q,
                Matrix3<T>& J_out_v) {
   const Matrix3<T> m = matrix_from_quaternion(q);
   Vector3<T> out = m * v;
-  J_out_q = form == Perturbation::right ? Matrix3<T>(-m * hat(v)) : Matrix3<T>(-hat(out));
+  J_out_q = form == Perturbation::right ? Matrix3<T>(m * hat(v)) : Matrix3<T>(hat(out));
   J_out_v = m;
   return out;
 }

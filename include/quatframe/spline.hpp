@@ -2,10 +2,11 @@
 // angular velocity and angular acceleration.
 //
 // The construction is the one of scipy's RotationSpline (N. Mayorov, "Smooth attitude
-// interpolation", 2019): write the orientation of B in A (the conjugate of the key ^A_B qᵢ) on
-// [tᵢ, tᵢ₊₁] as Pᵢ ⊗ Exp(φ(u)), u = (t − tᵢ)/hᵢ, with φ a cubic in u that starts at 0 and ends at
-// Δᵢ = Log(Pᵢ⁻¹ ⊗ Pᵢ₊₁); the angular velocity ω = Jr(φ)·φ̇ at the keys is chosen so that the
-// angular acceleration is continuous too. That is a block-tridiagonal system in the interior
+// interpolation", 2019), written in quatframe's one tangent convention (so3.hpp, the left form):
+// on [tᵢ, tᵢ₊₁] the rotation is ^A_B q(t) = Exp(φ(u)) ⊗ qᵢ, u = (t − tᵢ)/hᵢ — the key frame B
+// turned by φ(u), given in B — with φ a cubic in u that starts at 0 and ends at
+// Δᵢ = Log(qᵢ₊₁ ⊗ qᵢ⁻¹) = qᵢ₊₁ ⊖ qᵢ; the angular velocity ω = Jl(φ)·φ̇ (in B) at the keys is
+// chosen so that the angular acceleration is continuous too. That is a block-tridiagonal system in the interior
 // ωₖ, linear but for a term quadratic in φ̇, solved by fixed-point iteration on that term
 // (Eigen's SparseLU factors the matrix once); at the two ends ω is the chord rate Δ/h of the end
 // segment. The iteration runs to rounding (scipy stops at 1e-9).
@@ -28,7 +29,7 @@
 namespace quatframe {
 
 template <typename T>
-class RotationSpline {
+class QuaternionSpline {
  public:
   /// The spline through keys[i] = ^A_B q at times[i]. Throws Error(too_few) for fewer than two
   /// keys or counts that differ, Error(non_finite) for a NaN/Inf time, Error(not_increasing) for
@@ -36,7 +37,7 @@ class RotationSpline {
   /// and Error(singular) if the iteration for the angular velocities does not settle (keys more
   /// than about a half turn apart between neighbours, where Log jumps) or the key gaps are too
   /// uneven for T (such as 1e-320 beside 1).
-  RotationSpline(std::vector<T> times, const std::vector<Quaternion<T>>& keys, const T& tol = default_tolerance<T>())
+  QuaternionSpline(std::vector<T> times, const std::vector<Quaternion<T>>& keys, const T& tol = default_tolerance<T>())
       : times_(std::move(times)) {
     const std::size_t n = times_.size();
     if (keys.size() != n) {
@@ -51,7 +52,7 @@ class RotationSpline {
                                                    detail::str(times_[i]) + " follows " + detail::str(times_[i - 1]));
       }
       check_unit_quaternion(keys[i], tol);
-      orientation_.push_back(keys[i].normalized().conjugate());
+      keys_.push_back(keys[i].normalized());
     }
     solve();
   }
@@ -65,14 +66,15 @@ class RotationSpline {
   /// [start_time, end_time].
   [[nodiscard]] Quaternion<T> rotation(const T& t) const {
     const Segment s = locate(t);
-    return canonical((orientation_[s.index] * so3::exp(s.phi)).conjugate());
+    return canonical(so3::exp(s.phi) * keys_[s.index]);
   }
 
   /// The angular velocity (rad/s) of B relative to A at time t, in B coordinates — what a
-  /// gyroscope fixed in B reads. Throws as rotation().
+  /// gyroscope fixed in B reads: the left-form tangent rate, q(t + dt) ≈ Exp(ω·dt) ⊗ q(t).
+  /// Throws as rotation().
   [[nodiscard]] Vector3<T> angular_velocity(const T& t) const {
     const Segment s = locate(t);
-    return so3::right_jacobian(s.phi) * s.phi_dot;
+    return so3::left_jacobian(s.phi) * s.phi_dot;
   }
 
   /// The angular acceleration (rad/s²) of B relative to A at time t, in B coordinates (the
@@ -80,7 +82,7 @@ class RotationSpline {
   /// keys. Throws as rotation().
   [[nodiscard]] Vector3<T> angular_acceleration(const T& t) const {
     const Segment s = locate(t);
-    return so3::right_jacobian(s.phi) * s.phi_ddot + nonlinear_term(s.phi, s.phi_dot);
+    return so3::left_jacobian(s.phi) * s.phi_ddot + nonlinear_term(s.phi, s.phi_dot);
   }
 
  private:
@@ -89,7 +91,7 @@ class RotationSpline {
     Vector3<T> phi, phi_dot, phi_ddot;
   };
 
-  /// d/dt(Jr(φ))·φ̇: the part of the angular acceleration quadratic in φ̇.
+  /// d/dt(Jl(φ))·φ̇: the part of the angular acceleration quadratic in φ̇.
   [[nodiscard]] static Vector3<T> nonlinear_term(const Vector3<T>& phi, const Vector3<T>& phi_dot) {
     const T x = phi.squaredNorm();
     const Vector3<T> c = phi.cross(phi_dot);
@@ -137,7 +139,7 @@ class RotationSpline {
         ::quatframe::detail::raise(ErrorCode::not_increasing, "key times " + detail::str(times_[i]) + " and " +
                                                    detail::str(times_[i + 1]) + " are too close to tell apart");
       }
-      delta[i] = so3::log(orientation_[i].conjugate() * orientation_[i + 1]);
+      delta[i] = so3::minus(keys_[i + 1], keys_[i], so3::Perturbation::left);
     }
     std::vector<Vector3<T>> omega(n);  // angular velocity at each key
     omega[0] = delta[0] / h[0];
@@ -145,13 +147,13 @@ class RotationSpline {
     for (std::size_t k = 1; k + 1 < n; ++k) omega[k] = delta[k] / h[k];  // starting guess
     std::vector<Matrix3<T>> jr(m), jr_inv(m);
     for (std::size_t i = 0; i < m; ++i) {
-      jr[i] = so3::right_jacobian(delta[i]);
-      jr_inv[i] = so3::right_jacobian_inverse(delta[i]);
+      jr[i] = so3::left_jacobian(delta[i]);
+      jr_inv[i] = so3::left_jacobian_inverse(delta[i]);
     }
     if (n > 2) {
       // Equation at interior key k (rows 3(k−1)…): continuity of the angular acceleration,
-      // (2/h₋)·Jr(Δ₋)·ω_{k−1} + 4(1/h₋ + 1/h₊)·ω_k + (2/h₊)·Jr(Δ₊)⁻¹·ω_{k+1}
-      //   = 6Δ₋/h₋² + 6Δ₊/h₊² − N(Δ₋, Jr(Δ₋)⁻¹·ω_k),   with ₋ = segment k−1, ₊ = segment k.
+      // (2/h₋)·Jl(Δ₋)·ω_{k−1} + 4(1/h₋ + 1/h₊)·ω_k + (2/h₊)·Jl(Δ₊)⁻¹·ω_{k+1}
+      //   = 6Δ₋/h₋² + 6Δ₊/h₊² − N(Δ₋, Jl(Δ₋)⁻¹·ω_k),   with ₋ = segment k−1, ₊ = segment k.
       const auto unknowns = static_cast<Eigen::Index>(3 * (n - 2));
       std::vector<Eigen::Triplet<T>> entries;
       const auto block = [&](std::size_t row_key, std::size_t col_key, const Matrix3<T>& b) {
@@ -210,7 +212,7 @@ class RotationSpline {
     start_tangent_.resize(m);
     end_tangent_.resize(m);
     for (std::size_t i = 0; i < m; ++i) {
-      start_tangent_[i] = h[i] * omega[i];                  // h·φ̇ at the segment's start (Jr(0) = I)
+      start_tangent_[i] = h[i] * omega[i];                  // h·φ̇ at the segment's start (Jl(0) = I)
       end_tangent_[i] = h[i] * (jr_inv[i] * omega[i + 1]);  // h·φ̇ at its end
       if (!start_tangent_[i].allFinite() || !end_tangent_[i].allFinite()) {
         ::quatframe::detail::raise(ErrorCode::singular, "the rotation spline overflows: key times are too unevenly spaced");
@@ -219,8 +221,8 @@ class RotationSpline {
   }
 
   std::vector<T> times_;
-  std::vector<Quaternion<T>> orientation_;  // Pᵢ = conjugate of the key ^A_B qᵢ: B's axes in A
-  std::vector<Vector3<T>> delta_;           // Δᵢ = Log(Pᵢ⁻¹ ⊗ Pᵢ₊₁)
+  std::vector<Quaternion<T>> keys_;   // the key ^A_B qᵢ, normalised
+  std::vector<Vector3<T>> delta_;     // Δᵢ = qᵢ₊₁ ⊖ qᵢ in the left form, in B
   std::vector<Vector3<T>> start_tangent_;   // hᵢ·φ̇ at the start and end of each segment
   std::vector<Vector3<T>> end_tangent_;
   int iterations_ = 0;

@@ -4,176 +4,9 @@
 #include <type_traits>
 
 #include "frame_rotation.hpp"
+#include "frame_vector.hpp"
 
 namespace quatframe {
-
-/// What a FrameVector is: a position (translated by a transform) or a free vector (not).
-struct point_kind {};
-struct direction_kind {};
-
-namespace detail {
-template <typename>
-inline constexpr bool always_false = false;
-}  // namespace detail
-
-/// Coordinates of a vector in frame `Frame`, of kind point_kind (a position: a transform rotates
-/// and translates it) or direction_kind (a free vector — direction, axis, velocity, displacement:
-/// only rotated). One template for both, used through the aliases Point<Frame> and
-/// Direction<Frame>. The algebra is the affine one: point − point is a direction, point ±
-/// direction a point; directions add, negate, scale, dot, cross and have a norm; two points do
-/// not add and a point does not scale (either would depend on where the frame's origin is). A
-/// point is never silently a direction or the other way round, and frames never mix: each of
-/// those is a compile error with a quatframe message.
-template <typename Frame, typename Kind, typename T = double>
-class FrameVector {
-  static_assert(std::is_same_v<Kind, point_kind> || std::is_same_v<Kind, direction_kind>,
-                "quatframe: a FrameVector's kind is point_kind or direction_kind");
-
- public:
-  using frame = Frame;
-  using kind = Kind;
-  using Scalar = T;
-  static constexpr bool is_point = std::is_same_v<Kind, point_kind>;
-
-  FrameVector() noexcept : coords_(Vector3<T>::Zero()) {}
-  explicit FrameVector(const Vector3<T>& coords_in_Frame) noexcept : coords_(coords_in_Frame) {}
-  FrameVector(const T& x, const T& y, const T& z) noexcept : coords_(x, y, z) {}
-  /// Refused: a vector of another frame, kind or scalar type (the message says which).
-  template <typename F, typename K, typename U,
-            typename = std::enable_if_t<!std::is_same_v<FrameVector<F, K, U>, FrameVector>>>
-  FrameVector(const FrameVector<F, K, U>&) {  // NOLINT(google-explicit-constructor): refuses, never converts
-    static_assert(std::is_same_v<F, Frame>,
-                  "quatframe: the vector is in another frame: carry it with a FrameRotation or FrameTransform");
-    static_assert(!std::is_same_v<F, Frame> || std::is_same_v<K, Kind>,
-                  "quatframe: a Point is not a Direction nor the other way round: a point minus a point is the "
-                  "direction between them, a point plus a direction a point");
-    static_assert(!std::is_same_v<F, Frame> || !std::is_same_v<K, Kind> || std::is_same_v<U, T>,
-                  "quatframe: the scalar types differ: use .cast<U>(), quatframe does not narrow or widen silently");
-  }
-
-  /// The coordinates in Frame.
-  [[nodiscard]] const Vector3<T>& coords() const noexcept { return coords_; }
-  [[nodiscard]] const T& x() const noexcept { return coords_.x(); }
-  [[nodiscard]] const T& y() const noexcept { return coords_.y(); }
-  [[nodiscard]] const T& z() const noexcept { return coords_.z(); }
-
-  /// The same vector in another scalar type.
-  template <typename U>
-  [[nodiscard]] FrameVector<Frame, Kind, U> cast() const {
-    return FrameVector<Frame, Kind, U>(coords_.template cast<U>());
-  }
-
-  // Directions only (a point's length or negation depends on where the origin is).
-  [[nodiscard]] T norm() const {
-    static_assert(!is_point, "quatframe: a point has no length: take (p - origin).norm() for its distance");
-    return coords_.norm();
-  }
-  [[nodiscard]] T squared_norm() const {
-    static_assert(!is_point, "quatframe: a point has no length: take (p - origin).squared_norm()");
-    return coords_.squaredNorm();
-  }
-  /// The unit direction; a zero direction gives NaN (as Eigen's normalized() does not: check norm()).
-  [[nodiscard]] FrameVector normalized() const {
-    static_assert(!is_point, "quatframe: a point does not normalise: it is a position, not a direction");
-    return FrameVector(coords_ / coords_.norm());
-  }
-  [[nodiscard]] FrameVector operator-() const {
-    static_assert(!is_point, "quatframe: a point does not negate: negate the direction from the origin instead");
-    return FrameVector(-coords_);
-  }
-
- private:
-  Vector3<T> coords_;
-};
-
-/// A position in frame `Frame`: rotated and translated by a transform.
-template <typename Frame, typename T = double>
-using Point = FrameVector<Frame, point_kind, T>;
-/// A free vector in frame `Frame` (direction, axis, velocity, displacement): only rotated.
-template <typename Frame, typename T = double>
-using Direction = FrameVector<Frame, direction_kind, T>;
-
-namespace detail {
-template <typename FA, typename FB>
-constexpr void require_same_frame() {
-  static_assert(std::is_same_v<FA, FB>,
-                "quatframe: the two vectors are in different frames: carry one into the other's frame first");
-}
-}  // namespace detail
-
-/// point − point: the direction from b to a. direction − direction: their difference.
-template <typename FA, typename FB, typename K, typename T>
-[[nodiscard]] FrameVector<FA, direction_kind, T> operator-(const FrameVector<FA, K, T>& a, const FrameVector<FB, K, T>& b) {
-  detail::require_same_frame<FA, FB>();
-  return FrameVector<FA, direction_kind, T>(a.coords() - b.coords());
-}
-/// point ± direction: a point; direction + direction: a direction. Two points do not add.
-template <typename FA, typename FB, typename K, typename T>
-[[nodiscard]] FrameVector<FA, K, T> operator+(const FrameVector<FA, K, T>& a, const FrameVector<FB, direction_kind, T>& d) {
-  detail::require_same_frame<FA, FB>();
-  return FrameVector<FA, K, T>(a.coords() + d.coords());
-}
-template <typename FA, typename FB, typename T>
-[[nodiscard]] FrameVector<FA, point_kind, T> operator-(const FrameVector<FA, point_kind, T>& p,
-                                         const FrameVector<FB, direction_kind, T>& d) {
-  detail::require_same_frame<FA, FB>();
-  return FrameVector<FA, point_kind, T>(p.coords() - d.coords());
-}
-/// direction + point: a point.
-template <typename FA, typename FB, typename T>
-[[nodiscard]] FrameVector<FB, point_kind, T> operator+(const FrameVector<FA, direction_kind, T>& d,
-                                         const FrameVector<FB, point_kind, T>& p) {
-  return p + d;
-}
-template <typename FA, typename FB, typename T>
-void operator+(const FrameVector<FA, point_kind, T>&, const FrameVector<FB, point_kind, T>&) {
-  static_assert(detail::always_false<T>,
-                "quatframe: two points do not add (the sum depends on where the origin is): a point plus a "
-                "direction is a point, a point minus a point a direction");
-}
-template <typename FA, typename FB, typename T>
-void operator-(const FrameVector<FA, direction_kind, T>&, const FrameVector<FB, point_kind, T>&) {
-  static_assert(detail::always_false<T>,
-                "quatframe: a direction minus a point is nothing: a point minus a direction is a point");
-}
-
-/// Scaling: directions only.
-template <typename F, typename K, typename T>
-[[nodiscard]] FrameVector<F, K, T> operator*(const T& s, const FrameVector<F, K, T>& v) {
-  static_assert(std::is_same_v<K, direction_kind>,
-                "quatframe: a point does not scale (the result would depend on where the origin is)");
-  return FrameVector<F, K, T>(s * v.coords());
-}
-template <typename F, typename K, typename T>
-[[nodiscard]] FrameVector<F, K, T> operator*(const FrameVector<F, K, T>& v, const T& s) {
-  return s * v;
-}
-template <typename F, typename K, typename T>
-[[nodiscard]] FrameVector<F, K, T> operator/(const FrameVector<F, K, T>& v, const T& s) {
-  static_assert(std::is_same_v<K, direction_kind>,
-                "quatframe: a point does not scale (the result would depend on where the origin is)");
-  return FrameVector<F, K, T>(v.coords() / s);
-}
-
-/// The dot product of two directions of the same frame.
-template <typename FA, typename FB, typename KA, typename KB, typename T>
-[[nodiscard]] T dot(const FrameVector<FA, KA, T>& a, const FrameVector<FB, KB, T>& b) {
-  static_assert(std::is_same_v<KA, direction_kind> && std::is_same_v<KB, direction_kind>,
-                "quatframe: dot takes two directions; for a point take the direction from an origin first");
-  detail::require_same_frame<FA, FB>();
-  return a.coords().dot(b.coords());
-}
-/// The cross product of two directions of the same (right-handed) frame.
-template <typename FA, typename FB, typename KA, typename KB, typename T>
-[[nodiscard]] FrameVector<FA, direction_kind, T> cross(const FrameVector<FA, KA, T>& a, const FrameVector<FB, KB, T>& b) {
-  static_assert(std::is_same_v<KA, direction_kind> && std::is_same_v<KB, direction_kind>,
-                "quatframe: cross takes two directions; for a point take the direction from an origin first");
-  detail::require_same_frame<FA, FB>();
-  const Vector3<T>& u = a.coords();
-  const Vector3<T>& v = b.coords();  // written out: Eigen's cross() needs its Geometry module
-  return FrameVector<FA, direction_kind, T>(u.y() * v.z() - u.z() * v.y(), u.z() * v.x() - u.x() * v.z(),
-                                            u.x() * v.y() - u.y() * v.x());
-}
 
 /// A rigid transform with its frames known only at run time (the frame graph's currency):
 /// `rotation` is ^From_To q (carries From coordinates to To) and `translation` is the origin of
@@ -292,6 +125,31 @@ class FrameTransform {
                   "quatframe: frames do not chain: in FrameTransform<C, B> * FrameTransform<B, A> the left "
                   "side's From frame must be the right side's To frame");
     return FrameTransform<To, RhsFrom, T>::from_rigid_transform(t_ * rhs.rigid_transform());
+  }
+
+  // ---- The calculus on the product manifold SO(3) × R³ (rotation and origin perturbed apart) ----
+  // As ceres' ProductManifold or an error-state filter keeps a pose: the rotation takes
+  // FrameRotation's typed ⊕ (its tangent written in To or From chooses the form), the origin of
+  // From (written in To) is moved by a plain Direction<To>. (The SE(3) exponential, which couples
+  // the two, is not this.)
+
+  /// The change of a FrameTransform<To, From> on SO(3) × R³: the turn of its rotation, written in
+  /// F (To or From), and the shift of From's origin, written in To.
+  template <typename F>
+  struct Delta {
+    Tangent<F, T> turn;
+    Direction<To, T> shift;
+  };
+  /// self ⊕ (turn, shift): rotation().plus(turn), origin() + shift.
+  template <typename F>
+  [[nodiscard]] FrameTransform plus(const Tangent<F, T>& turn, const Direction<To, T>& shift) const {
+    return FrameTransform(rotation().plus(turn), origin() + shift);
+  }
+  /// self ⊖ x = (rotation().minus<F>(x.rotation()), origin() − x.origin()), so that
+  /// x.plus(d.turn, d.shift) is self.
+  template <typename F>
+  [[nodiscard]] Delta<F> minus(const FrameTransform& x) const {
+    return {rotation().template minus<F>(x.rotation()), origin() - x.origin()};
   }
 
   /// A point is rotated and translated, a direction only rotated; the vector must be in From.

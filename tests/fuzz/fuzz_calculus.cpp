@@ -111,7 +111,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           const double a = in.number(), b = in.number(), c = in.number(), d = in.number();
           keys.emplace_back(a, b, c, d);
         }
-        const quatframe::RotationSpline<double> spline(times, keys);
+        const quatframe::QuaternionSpline<double> spline(times, keys);
         const double t = in.number();
         const Q q = spline.rotation(t);
         require(unit(q));
