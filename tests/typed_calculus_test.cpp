@@ -227,7 +227,6 @@ TEST(TypedEstimation, SplineAgreesWithTheUntypedOneAndSaysItsFrames) {
   // A turning key set: the typed velocity in G is R⁻¹ times the one in B, and integrating it
   // with plus in G form follows the spline.
   std::vector<FrameRotation<B, G>> turning = {FrameRotation<B, G>::identity()};
-  std::mt19937_64 gen(3);
   for (int i = 1; i < 6; ++i) turning.push_back(turning.back().plus(Tangent<B>(0.3, 0.1 * i, -0.2)));
   const RotationSpline<B, G> s2(times, turning);
   const double t = 1.9, h = 1e-6;
@@ -240,8 +239,7 @@ TEST(TypedEstimation, SplineAgreesWithTheUntypedOneAndSaysItsFrames) {
 TEST(TypedEstimation, AlignReturnsTheRotationOfTheNamedFrames) {
   const auto truth = FrameRotation<S, B>::from_euler(V(0.3, -0.7, 1.1), EulerSequence::zyx(), EulerFrame::intrinsic);
   std::vector<Direction<B>> in_body = {Direction<B>(1, 0, 0), Direction<B>(0, 1, 0), Direction<B>(0.6, 0, 0.8)};
-  std::vector<Direction<S>> in_sensor;
-  for (const auto& d : in_body) in_sensor.push_back(truth * d);
+  const std::vector<Direction<S>> in_sensor = {truth * in_body[0], truth * in_body[1], truth * in_body[2]};
   const FrameAlignment<S, B> r = align_directions(in_body, in_sensor);
   const FrameRotation<S, B> estimate = r.rotation;
   EXPECT_TRUE(same_rotation(estimate.quaternion(), truth.quaternion(), 4 * eps));
