@@ -19,6 +19,10 @@ add_executable(quatframe_tests
   so3_test.cpp
   calculus_test.cpp
   typed_calculus_test.cpp)
+find_path(QUATFRAME_CERES_JET_DIR ceres/jet.h)
+if(QUATFRAME_CERES_JET_DIR)
+  target_sources(quatframe_tests PRIVATE jet_test.cpp)  # ceres Jet, header only
+endif()
 target_link_libraries(quatframe_tests PRIVATE quatframe::quatframe quatframe::batch quatframe::frames_file GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(quatframe_tests PRIVATE QUATFRAME_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
@@ -180,6 +184,22 @@ quatframe_static_test(batch_compose_without_chain_fails typed_calculus.cpp
   DEFINES QUATFRAME_BATCH_NO_CHAIN EXPECT_ERROR "quatframe: frames do not chain: a")
 quatframe_static_test(graph_tag_without_name_fails typed_calculus.cpp
   DEFINES QUATFRAME_GRAPH_UNNAMED_TAG EXPECT_ERROR "quatframe: a frame tag used with the frame graph carries its run-time name")
+
+# Every public template explicitly instantiated for each scalar type quatframe claims (float,
+# double, long double, Eigen's AutoDiffScalar, ceres' Jet from Debian's libceres-dev, header only),
+# by GCC and clang with every warning an error.
+find_path(QUATFRAME_CERES_JET_DIR ceres/jet.h)
+if(NOT QUATFRAME_CERES_JET_DIR)
+  message(WARNING "ceres/jet.h not found (Debian libceres-dev; scripts/setup --test-tools installs it): "
+                  "the ceres Jet tests will fail")
+  add_test(NAME generic.ceres_jet_is_installed COMMAND ${CMAKE_COMMAND} -E false)
+endif()
+set(_scalar_names float double long_double autodiff jet)
+foreach(index RANGE 1 5)
+  math(EXPR _i "${index} - 1")
+  list(GET _scalar_names ${_i} _name)
+  quatframe_static_test(instantiate_${_name} ../generic/instantiate.cpp DEFINES QF_SCALAR=${index})
+endforeach()
 
 # The installed package, used by a consumer project as a user would.
 add_test(NAME install.consumer

@@ -28,7 +28,7 @@ template <typename T>
   using std::sin;
   detail::require_finite("direction a", a_in_A.x(), a_in_A.y(), a_in_A.z());
   detail::require_finite("direction b", b_in_B.x(), b_in_B.y(), b_in_B.z());
-  if (a_in_A.isZero(0) || b_in_B.isZero(0)) {
+  if (a_in_A.isZero(T(0)) || b_in_B.isZero(T(0))) {
     ::quatframe::detail::raise(ErrorCode::zero_norm, "a zero vector has no direction to align");
   }
   const Vector3<T> a = detail::unit_direction(a_in_A);

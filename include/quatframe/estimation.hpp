@@ -1,5 +1,5 @@
 // quatframe estimation: rotation averaging (Eigen's eigenvalue solver), Wahba alignment (its
-// SVD) and the C² rotation spline (its sparse LU), untyped and typed (frame_estimation.hpp), with
+// SVD) and the C² rotation spline (3×3 block elimination), untyped and typed (frame_estimation.hpp), with
 // the core they build on. Header-only; CMake target quatframe::quatframe.
 #pragma once
 

@@ -124,7 +124,7 @@ template <int A, int B, int C, typename T>
   T pv[3] = {T(0), T(0), T(0)};
   pv[A] = sa * cb;
   pv[B] = ca * sb;
-  pv[3 - A - B] = (B == (A + 1) % 3) ? sa * sb : -(sa * sb);
+  pv[3 - A - B] = (B == (A + 1) % 3) ? T(sa * sb) : T(-(sa * sb));
   // r = p ⊗ (cc + sc·e_C) = (pw·cc − p_C·sc, cc·pv + sc·pw·e_C + sc·(pv × e_C)).
   constexpr int c1 = (C + 1) % 3, c2 = (C + 2) % 3;
   T rv[3] = {T(0), T(0), T(0)};

@@ -27,12 +27,12 @@ template <typename T>
   const Vector4<T> difference = b - a;
   const T d2 = difference.squaredNorm();
   const T s2 = (b + a).squaredNorm();
-  if (d2 == T(0) && difference.isZero(0)) return q0;
+  if (d2 == T(0) && difference.isZero(T(0))) return q0;
   // ‖b − a‖ plainly, unless its square underflowed (components below ~1e-154).
   const T dn = d2 > (std::numeric_limits<T>::min)() / Eigen::NumTraits<T>::epsilon() ? sqrt(d2)
                                                                                        : detail::safe_norm(difference);
   const T sn = sqrt(s2);
-  const T theta = T(2) * atan(dn / sn);  // θ/2 ∈ [0, π/4]: sn ≥ dn after the sign flip
+  const T theta = T(2) * atan2(dn, sn);  // θ/2 ∈ [0, π/4]: sn ≥ dn after the sign flip
   // sin θ = 2 sin(θ/2) cos(θ/2) = 2·dn·sn / (dn² + sn²).
   const T inv_sin = (dn * dn + s2) / (T(2) * dn * sn);
   const T wa = sin((T(1) - s) * theta) * inv_sin;
@@ -47,7 +47,7 @@ template <typename T>
 [[nodiscard]] Quaternion<T> nlerp(const Quaternion<T>& q0, const Quaternion<T>& q1, const T& s) {
   const T dot = q0.w() * q1.w() + q0.x() * q1.x() + q0.y() * q1.y() + q0.z() * q1.z();
   const Quaternion<T> target = dot < T(0) ? -q1 : q1;
-  return ((T(1) - s) * q0 + s * target).normalized();
+  return (T(T(1) - s) * q0 + s * target).normalized();
 }
 
 }  // namespace quatframe

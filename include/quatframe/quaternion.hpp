@@ -93,7 +93,7 @@ class Quaternion {
  private:
   [[nodiscard]] T checked_squared_norm(const char* what) const {
     detail::require_finite(what, w_, x_, y_, z_);
-    const T n2 = squared_norm();
+    T n2 = squared_norm();  // not const: returned by move (an AutoDiff or Jet scalar is not trivial)
     if (!(n2 > T(0))) {
       ::quatframe::detail::raise(ErrorCode::zero_norm, std::string(what) + " is zero: it has no inverse and no direction");
     }
@@ -243,7 +243,7 @@ template <typename T>
   const T vn = detail::fast_norm(v);
   if (vn == T(0)) {
     if (q.w() < T(0)) {
-      const T pi = T(EIGEN_PI);
+      const T pi = detail::constant<T>(EIGEN_PI);
       return Quaternion<T>(log_norm, pi, T(0), T(0));
     }
     return Quaternion<T>(log_norm, T(0), T(0), T(0));

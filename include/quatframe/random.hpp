@@ -19,7 +19,7 @@ template <typename T = double, typename Generator>
   using std::sqrt;
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const T u1 = T(uniform(generator)), u2 = T(uniform(generator)), u3 = T(uniform(generator));
-  const T two_pi = T(2) * T(EIGEN_PI);
+  const T two_pi = T(2) * detail::constant<T>(EIGEN_PI);
   const T a = sqrt(T(1) - u1), b = sqrt(u1);
   return Quaternion<T>(a * sin(two_pi * u2), a * cos(two_pi * u2), b * sin(two_pi * u3), b * cos(two_pi * u3));
 }

@@ -8,8 +8,8 @@
 // Δᵢ = Log(qᵢ₊₁ ⊗ qᵢ⁻¹) = qᵢ₊₁ ⊖ qᵢ; the angular velocity ω = Jl(φ)·φ̇ (in B) at the keys is
 // chosen so that the angular acceleration is continuous too. That is a block-tridiagonal system in the interior
 // ωₖ, linear but for a term quadratic in φ̇, solved by fixed-point iteration on that term
-// (Eigen's SparseLU factors the matrix once); at the two ends ω is the chord rate Δ/h of the end
-// segment. The iteration runs to rounding (scipy stops at 1e-9).
+// (block elimination of the 3×3 blocks, factored once: O(n), for any scalar type); at the two ends
+// ω is the chord rate Δ/h of the end segment. The iteration runs to rounding (scipy stops at 1e-9).
 #pragma once
 
 #include <algorithm>
@@ -19,8 +19,7 @@
 #include <vector>
 
 #include <Eigen/Geometry>  // cross products
-#include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
+#include <Eigen/LU>        // 3×3 inverses and determinants
 
 #include "so3.hpp"
 #include "tolerance.hpp"
@@ -151,48 +150,50 @@ class QuaternionSpline {
       jr_inv[i] = so3::left_jacobian_inverse(delta[i]);
     }
     if (n > 2) {
-      // Equation at interior key k (rows 3(k−1)…): continuity of the angular acceleration,
+      // Equation at interior key k (unknown ω_k, k = 1 … n−2): continuity of the angular acceleration,
       // (2/h₋)·Jl(Δ₋)·ω_{k−1} + 4(1/h₋ + 1/h₊)·ω_k + (2/h₊)·Jl(Δ₊)⁻¹·ω_{k+1}
       //   = 6Δ₋/h₋² + 6Δ₊/h₊² − N(Δ₋, Jl(Δ₋)⁻¹·ω_k),   with ₋ = segment k−1, ₊ = segment k.
-      const auto unknowns = static_cast<Eigen::Index>(3 * (n - 2));
-      std::vector<Eigen::Triplet<T>> entries;
-      const auto block = [&](std::size_t row_key, std::size_t col_key, const Matrix3<T>& b) {
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c)
-            entries.emplace_back(static_cast<Eigen::Index>(3 * (row_key - 1)) + r,
-                                 static_cast<Eigen::Index>(3 * (col_key - 1)) + c, b(r, c));
-      };
+      // Block tridiagonal and block diagonally dominant (‖Jl‖ ≤ 1 and ‖Jl⁻¹‖ ≤ π/2 for ‖Δ‖ ≤ π,
+      // against a diagonal of 4/h₋ + 4/h₊), so block elimination without pivoting is stable: it is
+      // factored once (3×3 blocks, any scalar type) and solved once per fixed-point iteration.
+      const std::size_t unknowns = n - 2;
+      std::vector<Matrix3<T>> lower(unknowns), upper(unknowns), pivot_inverse(unknowns), reduced_upper(unknowns);
       for (std::size_t k = 1; k + 1 < n; ++k) {
-        block(k, k, Matrix3<T>::Identity() * (T(4) * (T(1) / h[k - 1] + T(1) / h[k])));
-        if (k > 1) block(k, k - 1, (T(2) / h[k - 1]) * jr[k - 1]);
-        if (k + 2 < n) block(k, k + 1, (T(2) / h[k]) * jr_inv[k]);
+        const std::size_t r = k - 1;
+        lower[r] = k > 1 ? Matrix3<T>((T(2) / h[k - 1]) * jr[k - 1]) : Matrix3<T>::Zero();
+        upper[r] = k + 2 < n ? Matrix3<T>((T(2) / h[k]) * jr_inv[k]) : Matrix3<T>::Zero();
+        Matrix3<T> pivot = Matrix3<T>::Identity() * (T(4) * (T(1) / h[k - 1] + T(1) / h[k]));
+        if (r > 0) pivot -= lower[r] * reduced_upper[r - 1];
+        const T det = pivot.determinant();
+        if (!(abs(det) > T(0)) || !detail::is_finite(det)) {
+          ::quatframe::detail::raise(ErrorCode::singular,
+                                     "the rotation spline's system cannot be solved: key times are too unevenly spaced");
+        }
+        pivot_inverse[r] = pivot.inverse();
+        reduced_upper[r] = pivot_inverse[r] * upper[r];
       }
-      Eigen::SparseMatrix<T> a(unknowns, unknowns);
-      a.setFromTriplets(entries.begin(), entries.end());
-      Eigen::SparseLU<Eigen::SparseMatrix<T>> lu;
-      lu.compute(a);
-      if (lu.info() != Eigen::Success) {
-        ::quatframe::detail::raise(ErrorCode::singular, "the rotation spline's system cannot be solved: key times are too unevenly spaced");
-      }
-      Eigen::Matrix<T, Eigen::Dynamic, 1> fixed(unknowns), rhs(unknowns), x(unknowns);
+      const auto solve_blocks = [&](std::vector<Vector3<T>>& x) {  // x: right-hand side in, solution out
+        x[0] = pivot_inverse[0] * x[0];
+        for (std::size_t r = 1; r < unknowns; ++r) x[r] = pivot_inverse[r] * Vector3<T>(x[r] - lower[r] * x[r - 1]);
+        for (std::size_t r = unknowns - 1; r-- > 0;) x[r] -= reduced_upper[r] * x[r + 1];
+      };
+      std::vector<Vector3<T>> fixed(unknowns), x(unknowns);
       for (std::size_t k = 1; k + 1 < n; ++k) {
         Vector3<T> b = T(6) * delta[k - 1] / (h[k - 1] * h[k - 1]) + T(6) * delta[k] / (h[k] * h[k]);
         if (k == 1) b -= (T(2) / h[0]) * (jr[0] * omega[0]);
         if (k + 2 == n) b -= (T(2) / h[k]) * (jr_inv[k] * omega[n - 1]);
-        fixed.template segment<3>(static_cast<Eigen::Index>(3 * (k - 1))) = b;
+        fixed[k - 1] = b;
       }
       const T eps = Eigen::NumTraits<T>::epsilon();
       bool settled = false;
       for (iterations_ = 1; iterations_ <= 200; ++iterations_) {
         for (std::size_t k = 1; k + 1 < n; ++k) {
-          rhs.template segment<3>(static_cast<Eigen::Index>(3 * (k - 1))) =
-              fixed.template segment<3>(static_cast<Eigen::Index>(3 * (k - 1))) -
-              nonlinear_term(delta[k - 1], Vector3<T>(jr_inv[k - 1] * omega[k]));
+          x[k - 1] = fixed[k - 1] - nonlinear_term(delta[k - 1], Vector3<T>(jr_inv[k - 1] * omega[k]));
         }
-        x = lu.solve(rhs);
+        solve_blocks(x);
         T change = T(0), size = T(0);
         for (std::size_t k = 1; k + 1 < n; ++k) {
-          const Vector3<T> next = x.template segment<3>(static_cast<Eigen::Index>(3 * (k - 1)));
+          const Vector3<T>& next = x[k - 1];
           change = std::max<T>(change, (next - omega[k]).cwiseAbs().maxCoeff());
           size = std::max<T>(size, next.cwiseAbs().maxCoeff());
           omega[k] = next;

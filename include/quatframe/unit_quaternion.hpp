@@ -74,7 +74,7 @@ template <typename T>
 template <typename T, typename Derived>
 [[nodiscard]] Vector3<T> transform(const Quaternion<T>& q, const Eigen::MatrixBase<Derived>& v) {
   const T &w = q.w(), &ux = q.x(), &uy = q.y(), &uz = q.z();
-  const T x = v(0), y = v(1), z = v(2);
+  const T &x = v(0), &y = v(1), &z = v(2);  // references: no copy for a Jet or AutoDiff scalar
   // t = 2 u × v; result = v + w t + u × t, written out so the compiler keeps it in registers.
   const T tx = T(2) * (uy * z - uz * y), ty = T(2) * (uz * x - ux * z), tz = T(2) * (ux * y - uy * x);
   return Vector3<T>(x + w * tx + (uy * tz - uz * ty), y + w * ty + (uz * tx - ux * tz),
