@@ -7,6 +7,8 @@
 
 #include "test_helpers.hpp"
 
+#include <unsupported/Eigen/AutoDiff>  // after Eigen/Core (test_helpers.hpp)
+
 namespace {
 
 using namespace quatframe;
@@ -201,6 +203,28 @@ TEST(TypedCalculus, TransformOnSO3TimesR3) {
   const auto d = y.minus<G>(x);
   EXPECT_TRUE(near_mat(d.turn.coords(), turn.coords(), 1e-16));
   EXPECT_TRUE(near_mat(d.shift.coords(), shift.coords(), 1e-15));
+}
+
+TEST(TypedCalculus, WhatCannotThrowIsNoexceptAndWhatValidatesIsNot) {
+  const V v(0.1, 0.2, 0.3);
+  const Quaternion<double> q;
+  const FrameRotation<B, G> r;
+  const FrameTransform<B, G> x;
+  Jacobian<B, B> j;
+  // Unchecked paths: noexcept for the built-in floating types.
+  static_assert(noexcept(q * q) && noexcept(q.conjugate()) && noexcept(canonical(q)) && noexcept(renormalized(q)));
+  static_assert(noexcept(transform(q, v)) && noexcept(matrix_from_quaternion(q)) && noexcept(rotation_vector_from_quaternion(q)));
+  static_assert(noexcept(so3::exp(v)) && noexcept(so3::log(q)) && noexcept(so3::right_jacobian(v)));
+  static_assert(noexcept(r * r) && noexcept(r.inverse()) && noexcept(r * v) && noexcept(r.plus(Tangent<B>(v))));
+  static_assert(noexcept(r.minus<G>(r)) && noexcept(r.plus(Tangent<B>(v), j, j)) && noexcept(r.matrix()));
+  static_assert(noexcept(x * x) && noexcept(x * Point<G>(v)) && noexcept(x.inverse()) && noexcept(angular_distance(r, r)));
+  static_assert(noexcept(FrameRotation<B, G>::try_from_quaternion(q)));
+  // Validating paths may throw.
+  static_assert(!noexcept(q.normalized()) && !noexcept(FrameRotation<B, G>::from_quaternion(q)));
+  static_assert(!noexcept(quaternion_from_rotation_vector(v)) && !noexcept(r.to_gibbs()));
+  // An automatic-differentiation scalar gets no promise (it may allocate).
+  static_assert(!noexcept(so3::exp(Eigen::Matrix<Eigen::AutoDiffScalar<Eigen::VectorXd>, 3, 1>())));
+  SUCCEED();
 }
 
 // ---- the estimation parts, typed ----

@@ -69,7 +69,7 @@ template <typename T>
 /// The identity (angle 0) has no axis; (1, 0, 0) is returned, as Eigen's AngleAxis does.
 /// At angle π both ±axis are right; the one of the canonical quaternion is returned.
 template <typename T>
-[[nodiscard]] AxisAngle<T> axis_angle_from_quaternion(const Quaternion<T>& q_in) {
+[[nodiscard]] AxisAngle<T> axis_angle_from_quaternion(const Quaternion<T>& q_in) noexcept(detail::nothrow_scalar<T>) {
   using std::atan2;
   using std::sqrt;
   const Quaternion<T> q = canonical(q_in);
@@ -108,7 +108,7 @@ template <typename T>
 /// quaternion_from_rotation_vector, exact for tiny angles (atan2(s, w)/s keeps full relative
 /// precision as s → 0) and continuous up to π.
 template <typename T>
-[[nodiscard]] Vector3<T> rotation_vector_from_quaternion(const Quaternion<T>& q_in) {
+[[nodiscard]] Vector3<T> rotation_vector_from_quaternion(const Quaternion<T>& q_in) noexcept(detail::nothrow_scalar<T>) {
   using std::atan2;
   using std::sqrt;
   const Quaternion<T> q = canonical(q_in);

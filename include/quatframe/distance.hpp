@@ -12,7 +12,7 @@ namespace quatframe {
 /// at every angle (forming a⁻¹ ⊗ b costs that much), where the textbook 2·acos(|a·b|) loses
 /// √ε ≈ 1e-8 rad near 0.
 template <typename T>
-[[nodiscard]] T angular_distance(const Quaternion<T>& a, const Quaternion<T>& b) {
+[[nodiscard]] T angular_distance(const Quaternion<T>& a, const Quaternion<T>& b) noexcept(detail::nothrow_scalar<T>) {
   using std::abs;
   using std::atan2;
   using std::sqrt;
@@ -22,7 +22,7 @@ template <typename T>
 
 /// True when a and b are the same rotation within `angle_tolerance` radians of geodesic angle.
 template <typename T>
-[[nodiscard]] bool is_approx_rotation(const Quaternion<T>& a, const Quaternion<T>& b, const T& angle_tolerance) {
+[[nodiscard]] bool is_approx_rotation(const Quaternion<T>& a, const Quaternion<T>& b, const T& angle_tolerance) noexcept(detail::nothrow_scalar<T>) {
   return angular_distance(a, b) <= angle_tolerance;
 }
 

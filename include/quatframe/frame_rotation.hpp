@@ -70,7 +70,7 @@ class FrameRotation {
   FrameRotation(const FrameRotation<OtherTo, OtherFrom, U>&) {  // NOLINT(google-explicit-constructor): refuses
     detail::refuse_other_frames<To, From, T, OtherTo, OtherFrom, U>();
   }
-  [[nodiscard]] static FrameRotation identity() { return FrameRotation(); }
+  [[nodiscard]] static FrameRotation identity() noexcept(detail::nothrow_scalar<T>) { return FrameRotation(); }
 
   /// From ^From_To q (scalar first). Throws per check_unit_quaternion (NaN/Inf, zero, norm
   /// off 1 by more than tol), then normalises.
@@ -164,25 +164,25 @@ class FrameRotation {
   }
 
   /// ^From_To q, unit, with the sign it was built with (see canonical()).
-  [[nodiscard]] const Quaternion<T>& quaternion() const { return q_; }
+  [[nodiscard]] const Quaternion<T>& quaternion() const noexcept(detail::nothrow_scalar<T>) { return q_; }
   /// ^From_To M: ^To v = M · ^From v; its columns are From's axes written in To.
-  [[nodiscard]] Matrix3<T> matrix() const { return matrix_from_quaternion(q_); }
+  [[nodiscard]] Matrix3<T> matrix() const noexcept(detail::nothrow_scalar<T>) { return matrix_from_quaternion(q_); }
   /// Euler angles that turn From into To; see euler_from_quaternion for ranges and gimbal lock.
   [[nodiscard]] EulerAngles<T> to_euler(EulerSequence sequence, EulerFrame frame) const {
     return euler_from_quaternion(q_, sequence, frame);
   }
   /// The axis (in From) and angle in [0, π] that turn From into To.
-  [[nodiscard]] AxisAngle<T> to_axis_angle() const { return axis_angle_from_quaternion(q_); }
+  [[nodiscard]] AxisAngle<T> to_axis_angle() const noexcept(detail::nothrow_scalar<T>) { return axis_angle_from_quaternion(q_); }
   /// The rotation vector (in From), norm in [0, π], that turns From into To.
-  [[nodiscard]] Vector3<T> to_rotation_vector() const { return rotation_vector_from_quaternion(q_); }
+  [[nodiscard]] Vector3<T> to_rotation_vector() const noexcept(detail::nothrow_scalar<T>) { return rotation_vector_from_quaternion(q_); }
 
   /// Modified Rodrigues parameters tan(θ/4)·n, ‖·‖ ≤ 1.
-  [[nodiscard]] Vector3<T> to_mrp() const { return mrp_from_quaternion(q_); }
+  [[nodiscard]] Vector3<T> to_mrp() const noexcept(detail::nothrow_scalar<T>) { return mrp_from_quaternion(q_); }
   /// Gibbs vector tan(θ/2)·n; throws Error(singular) for a half turn.
   [[nodiscard]] Vector3<T> to_gibbs() const { return gibbs_from_quaternion(q_); }
 
   /// ^To_From q = (^From_To q)*.
-  [[nodiscard]] FrameRotation<From, To, T> inverse() const {
+  [[nodiscard]] FrameRotation<From, To, T> inverse() const noexcept(detail::nothrow_scalar<T>) {
     return FrameRotation<From, To, T>::from_unit_quaternion_unchecked(q_.conjugate());
   }
 
@@ -191,7 +191,7 @@ class FrameRotation {
   /// the class invariant through any number of compositions (a million in float: unit to a few
   /// ε; without it 1000 products of a 0.1 rad float rotation drift 9e-6 off).
   template <typename RhsTo, typename RhsFrom>
-  [[nodiscard]] FrameRotation<To, RhsFrom, T> operator*(const FrameRotation<RhsTo, RhsFrom, T>& rhs) const {
+  [[nodiscard]] FrameRotation<To, RhsFrom, T> operator*(const FrameRotation<RhsTo, RhsFrom, T>& rhs) const noexcept(detail::nothrow_scalar<T>) {
     static_assert(std::is_same_v<From, RhsTo>,
                   "quatframe: frames do not chain: in FrameRotation<C, B> * FrameRotation<B, A> the left "
                   "side's From frame must be the right side's To frame");
@@ -200,7 +200,7 @@ class FrameRotation {
 
   /// ^To v from ^From v: carries a vector's coordinates from From to To.
   template <typename Derived>
-  [[nodiscard]] Vector3<T> operator*(const Eigen::MatrixBase<Derived>& v_in_From) const {
+  [[nodiscard]] Vector3<T> operator*(const Eigen::MatrixBase<Derived>& v_in_From) const noexcept(detail::nothrow_scalar<T>) {
     static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 1,
                   "quatframe: a FrameRotation carries 3-vectors: this vector is not 3 x 1 (take .head<3>() of a "
                   "homogeneous one, or use a FrameTransform)");
@@ -231,7 +231,7 @@ class FrameRotation {
   /// To is From turned by φ: the rotation vector, written in To or From (its coordinates are the
   /// same in both: it is the axis). Exp of so3; as from_rotation_vector without its finiteness check.
   template <typename F>
-  [[nodiscard]] static FrameRotation exp(const Tangent<F, T>& phi) {
+  [[nodiscard]] static FrameRotation exp(const Tangent<F, T>& phi) noexcept(detail::nothrow_scalar<T>) {
     static_assert(std::is_same_v<F, To> || std::is_same_v<F, From>,
                   "quatframe: the rotation vector of FrameRotation<To, From> is written in To or From, not in a "
                   "third frame");
@@ -240,7 +240,7 @@ class FrameRotation {
   /// The rotation vector that turns From into To, written in F (To or From; the same numbers),
   /// norm in [0, π]: Log of so3, to_rotation_vector typed.
   template <typename F>
-  [[nodiscard]] Tangent<F, T> log() const {
+  [[nodiscard]] Tangent<F, T> log() const noexcept(detail::nothrow_scalar<T>) {
     static_assert(std::is_same_v<F, To> || std::is_same_v<F, From>,
                   "quatframe: the rotation vector of FrameRotation<To, From> is written in To or From, not in a "
                   "third frame");
@@ -248,40 +248,40 @@ class FrameRotation {
   }
   /// log<F>() and d log / d self, with self perturbed in F's form.
   template <typename F>
-  [[nodiscard]] Tangent<F, T> log(Jacobian<F, F, T>& J_out_self) const {
+  [[nodiscard]] Tangent<F, T> log(Jacobian<F, F, T>& J_out_self) const noexcept(detail::nothrow_scalar<T>) {
     Vector3<T> phi = so3::log(q_, detail::tangent_form<To, From, F>(), J_out_self.matrix());
     return Tangent<F, T>(phi);
   }
   /// self ⊕ φ: the To frame turned further by φ, φ written in To (left form, Exp(φ) ⊗ self) or in
   /// From (right form, self ⊗ Exp(φ)).
   template <typename F>
-  [[nodiscard]] FrameRotation plus(const Tangent<F, T>& phi) const {
+  [[nodiscard]] FrameRotation plus(const Tangent<F, T>& phi) const noexcept(detail::nothrow_scalar<T>) {
     return FrameRotation(renormalized(so3::plus(q_, phi.coords(), detail::tangent_form<To, From, F>())));
   }
   /// self ⊕ φ with d out / d self and d out / d φ (both in F's form).
   template <typename F>
   [[nodiscard]] FrameRotation plus(const Tangent<F, T>& phi, Jacobian<F, F, T>& J_out_self,
-                                   Jacobian<F, F, T>& J_out_phi) const {
+                                   Jacobian<F, F, T>& J_out_phi) const noexcept(detail::nothrow_scalar<T>) {
     return FrameRotation(renormalized(
         so3::plus(q_, phi.coords(), detail::tangent_form<To, From, F>(), J_out_self.matrix(), J_out_phi.matrix())));
   }
   /// self ⊖ x, written in F: the turn of the To frame from x to self (x.plus(self.minus<F>(x)) is
   /// self). F = To: Log(self ⊗ x⁻¹); F = From: Log(x⁻¹ ⊗ self).
   template <typename F>
-  [[nodiscard]] Tangent<F, T> minus(const FrameRotation& x) const {
+  [[nodiscard]] Tangent<F, T> minus(const FrameRotation& x) const noexcept(detail::nothrow_scalar<T>) {
     return Tangent<F, T>(so3::minus(q_, x.q_, detail::tangent_form<To, From, F>()));
   }
   /// self ⊖ x with d out / d self and d out / d x (in F's form).
   template <typename F>
   [[nodiscard]] Tangent<F, T> minus(const FrameRotation& x, Jacobian<F, F, T>& J_out_self,
-                                    Jacobian<F, F, T>& J_out_x) const {
+                                    Jacobian<F, F, T>& J_out_x) const noexcept(detail::nothrow_scalar<T>) {
     return Tangent<F, T>(
         so3::minus(q_, x.q_, detail::tangent_form<To, From, F>(), J_out_self.matrix(), J_out_x.matrix()));
   }
   /// ^To v = self · ^From v, with d out / d self (self perturbed in F's form) and d out / d v.
   template <typename F, typename K>
   [[nodiscard]] FrameVector<To, K, T> act(const FrameVector<From, K, T>& v, Jacobian<To, F, T>& J_out_self,
-                                          Jacobian<To, From, T>& J_out_v) const {
+                                          Jacobian<To, From, T>& J_out_v) const noexcept(detail::nothrow_scalar<T>) {
     return FrameVector<To, K, T>(
         so3::act(q_, v.coords(), detail::tangent_form<To, From, F>(), J_out_self.matrix(), J_out_v.matrix()));
   }
@@ -289,7 +289,7 @@ class FrameRotation {
   /// the same form, its tangent in G (right form: From → the inverse's From, which is To; left:
   /// To → From).
   template <typename G, typename F>
-  [[nodiscard]] FrameRotation<From, To, T> inverse(Jacobian<G, F, T>& J_out_self) const {
+  [[nodiscard]] FrameRotation<From, To, T> inverse(Jacobian<G, F, T>& J_out_self) const noexcept(detail::nothrow_scalar<T>) {
     constexpr so3::Perturbation form = detail::tangent_form<To, From, F>();
     static_assert(std::is_same_v<G, std::conditional_t<std::is_same_v<F, To>, From, To>>,
                   "quatframe: the inverse's tangent is written in the other frame: Jacobian<To, From> for the "
@@ -299,24 +299,24 @@ class FrameRotation {
 
   /// For code that already holds a unit ^From_To q (a hot path): no check at all. A non-unit
   /// q breaks the class invariant and every result after it.
-  [[nodiscard]] static FrameRotation from_unit_quaternion_unchecked(const Quaternion<T>& q_From_To) {
+  [[nodiscard]] static FrameRotation from_unit_quaternion_unchecked(const Quaternion<T>& q_From_To) noexcept(detail::nothrow_scalar<T>) {
     return FrameRotation(q_From_To);
   }
 
  private:
-  explicit FrameRotation(const Quaternion<T>& q) : q_(q) {}
+  explicit FrameRotation(const Quaternion<T>& q) noexcept(detail::nothrow_scalar<T>) : q_(q) {}
   Quaternion<T> q_;
 };
 
 /// The geodesic angle in [0, π] between two rotations of the same frames.
 template <typename To, typename From, typename T>
-[[nodiscard]] T angular_distance(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b) {
+[[nodiscard]] T angular_distance(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b) noexcept(detail::nothrow_scalar<T>) {
   return angular_distance(a.quaternion(), b.quaternion());
 }
 
 /// True when a and b are the same rotation within `angle_tolerance` radians (geodesic angle).
 template <typename To, typename From, typename T>
-[[nodiscard]] bool is_approx(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b, const T& angle_tolerance) {
+[[nodiscard]] bool is_approx(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b, const T& angle_tolerance) noexcept(detail::nothrow_scalar<T>) {
   return angular_distance(a, b) <= angle_tolerance;
 }
 
@@ -325,7 +325,7 @@ template <typename To, typename From, typename T>
 /// Jacobian<A, A>; left (tangents in the To frames) Jacobian<C, C> and Jacobian<C, B>.
 template <typename C, typename B, typename A, typename T, typename FOa, typename FA, typename FOb, typename FB>
 [[nodiscard]] FrameRotation<C, A, T> compose(const FrameRotation<C, B, T>& a, const FrameRotation<B, A, T>& b,
-                                             Jacobian<FOa, FA, T>& J_out_a, Jacobian<FOb, FB, T>& J_out_b) {
+                                             Jacobian<FOa, FA, T>& J_out_a, Jacobian<FOb, FB, T>& J_out_b) noexcept(detail::nothrow_scalar<T>) {
   constexpr bool right =
       std::is_same_v<FOa, A> && std::is_same_v<FOb, A> && std::is_same_v<FA, B> && std::is_same_v<FB, A>;
   constexpr bool left =

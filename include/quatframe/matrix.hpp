@@ -21,7 +21,7 @@ namespace quatframe {
 /// so that ^B v = ^A_B M · ^A v; its columns are A's axes written in B. q must be unit (not
 /// checked); the diagonal uses 1 − 2(·) forms, equal for unit q and one rounding shorter.
 template <typename T>
-[[nodiscard]] Matrix3<T> matrix_from_quaternion(const Quaternion<T>& q) {
+[[nodiscard]] Matrix3<T> matrix_from_quaternion(const Quaternion<T>& q) noexcept(detail::nothrow_scalar<T>) {
   const T& w = q.w();
   const T& x = q.x();
   const T& y = q.y();
@@ -91,7 +91,7 @@ void check_rotation_matrix(const Matrix3<T>& m, const T& tol = default_tolerance
 /// normalise — for an orthonormal m the result is unit to a few ε; sign free. One square root
 /// and one division.
 template <typename T>
-[[nodiscard]] Quaternion<T> quaternion_from_matrix_unchecked(const Matrix3<T>& m) {
+[[nodiscard]] Quaternion<T> quaternion_from_matrix_unchecked(const Matrix3<T>& m) noexcept(detail::nothrow_scalar<T>) {
   using std::sqrt;
   const T trace = m(0, 0) + m(1, 1) + m(2, 2);
   if (trace >= m(0, 0) && trace >= m(1, 1) && trace >= m(2, 2)) {
@@ -118,7 +118,7 @@ namespace detail {
 /// quaternion_from_matrix after the check: one rescale absorbs the rounding and any deviation
 /// inside the tolerance (the largest component is ≥ 1/2 here, so no division by a small number).
 template <typename T>
-[[nodiscard]] Quaternion<T> quaternion_from_valid_matrix(const Matrix3<T>& m) {
+[[nodiscard]] Quaternion<T> quaternion_from_valid_matrix(const Matrix3<T>& m) noexcept(detail::nothrow_scalar<T>) {
   const Quaternion<T> q = quaternion_from_matrix_unchecked(m);
   const T inverse_norm = T(1) / q.norm();  // a T, not an expression (automatic-differentiation scalars)
   return canonical(inverse_norm * q);

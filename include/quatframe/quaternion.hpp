@@ -26,39 +26,39 @@ class Quaternion {
  public:
   using Scalar = T;
 
-  Quaternion() : w_(1), x_(0), y_(0), z_(0) {}
-  Quaternion(T w, T x, T y, T z) : w_(w), x_(x), y_(y), z_(z) {}
+  Quaternion() noexcept(detail::nothrow_scalar<T>) : w_(1), x_(0), y_(0), z_(0) {}
+  Quaternion(T w, T x, T y, T z) noexcept(detail::nothrow_scalar<T>) : w_(w), x_(x), y_(y), z_(z) {}
   /// (w, v): scalar part w, vector part v.
-  Quaternion(T w, const Vector3<T>& v) : w_(w), x_(v.x()), y_(v.y()), z_(v.z()) {}
+  Quaternion(T w, const Vector3<T>& v) noexcept(detail::nothrow_scalar<T>) : w_(w), x_(v.x()), y_(v.y()), z_(v.z()) {}
 
-  [[nodiscard]] static Quaternion identity() { return Quaternion(); }
+  [[nodiscard]] static Quaternion identity() noexcept(detail::nothrow_scalar<T>) { return Quaternion(); }
   /// The pure quaternion (0, v) that stands for a 3-vector in q ⊗ (0, v) ⊗ q*.
-  [[nodiscard]] static Quaternion pure(const Vector3<T>& v) { return Quaternion(T(0), v); }
+  [[nodiscard]] static Quaternion pure(const Vector3<T>& v) noexcept(detail::nothrow_scalar<T>) { return Quaternion(T(0), v); }
   /// From the four coefficients in the order (w, x, y, z).
-  [[nodiscard]] static Quaternion from_wxyz(const Vector4<T>& wxyz) { return Quaternion(wxyz(0), wxyz(1), wxyz(2), wxyz(3)); }
+  [[nodiscard]] static Quaternion from_wxyz(const Vector4<T>& wxyz) noexcept(detail::nothrow_scalar<T>) { return Quaternion(wxyz(0), wxyz(1), wxyz(2), wxyz(3)); }
 
-  [[nodiscard]] const T& w() const { return w_; }
-  [[nodiscard]] const T& x() const { return x_; }
-  [[nodiscard]] const T& y() const { return y_; }
-  [[nodiscard]] const T& z() const { return z_; }
-  T& w() { return w_; }
-  T& x() { return x_; }
-  T& y() { return y_; }
-  T& z() { return z_; }
+  [[nodiscard]] const T& w() const noexcept(detail::nothrow_scalar<T>) { return w_; }
+  [[nodiscard]] const T& x() const noexcept(detail::nothrow_scalar<T>) { return x_; }
+  [[nodiscard]] const T& y() const noexcept(detail::nothrow_scalar<T>) { return y_; }
+  [[nodiscard]] const T& z() const noexcept(detail::nothrow_scalar<T>) { return z_; }
+  T& w() noexcept(detail::nothrow_scalar<T>) { return w_; }
+  T& x() noexcept(detail::nothrow_scalar<T>) { return x_; }
+  T& y() noexcept(detail::nothrow_scalar<T>) { return y_; }
+  T& z() noexcept(detail::nothrow_scalar<T>) { return z_; }
 
   /// The vector part (x, y, z).
-  [[nodiscard]] Vector3<T> vec() const { return Vector3<T>(x_, y_, z_); }
+  [[nodiscard]] Vector3<T> vec() const noexcept(detail::nothrow_scalar<T>) { return Vector3<T>(x_, y_, z_); }
   /// The four coefficients in the order (w, x, y, z).
-  [[nodiscard]] Vector4<T> wxyz() const { return Vector4<T>(w_, x_, y_, z_); }
+  [[nodiscard]] Vector4<T> wxyz() const noexcept(detail::nothrow_scalar<T>) { return Vector4<T>(w_, x_, y_, z_); }
 
-  [[nodiscard]] T squared_norm() const { return w_ * w_ + x_ * x_ + y_ * y_ + z_ * z_; }
-  [[nodiscard]] T norm() const {
+  [[nodiscard]] T squared_norm() const noexcept(detail::nothrow_scalar<T>) { return w_ * w_ + x_ * x_ + y_ * y_ + z_ * z_; }
+  [[nodiscard]] T norm() const noexcept(detail::nothrow_scalar<T>) {
     using std::sqrt;
     return sqrt(squared_norm());
   }
 
   /// q* = (w, −x, −y, −z).
-  [[nodiscard]] Quaternion conjugate() const { return Quaternion(w_, -x_, -y_, -z_); }
+  [[nodiscard]] Quaternion conjugate() const noexcept(detail::nothrow_scalar<T>) { return Quaternion(w_, -x_, -y_, -z_); }
 
   /// q⁻¹ = q* / ‖q‖². Throws Error(zero_norm) for a zero quaternion, Error(non_finite) for NaN/Inf.
   [[nodiscard]] Quaternion inverse() const {
@@ -80,12 +80,12 @@ class Quaternion {
     return Quaternion<U>(static_cast<U>(w_), static_cast<U>(x_), static_cast<U>(y_), static_cast<U>(z_));
   }
 
-  Quaternion operator-() const { return Quaternion(-w_, -x_, -y_, -z_); }
-  Quaternion& operator+=(const Quaternion& o) {
+  Quaternion operator-() const noexcept(detail::nothrow_scalar<T>) { return Quaternion(-w_, -x_, -y_, -z_); }
+  Quaternion& operator+=(const Quaternion& o) noexcept(detail::nothrow_scalar<T>) {
     w_ += o.w_, x_ += o.x_, y_ += o.y_, z_ += o.z_;
     return *this;
   }
-  Quaternion& operator-=(const Quaternion& o) {
+  Quaternion& operator-=(const Quaternion& o) noexcept(detail::nothrow_scalar<T>) {
     w_ -= o.w_, x_ -= o.x_, y_ -= o.y_, z_ -= o.z_;
     return *this;
   }
@@ -107,7 +107,7 @@ class Quaternion {
 /// [a1b1 − a2b2 − a3b3 − a4b4, a1b2 + a2b1 + a3b4 − a4b3, a1b3 − a2b4 + a3b1 + a4b2,
 ///  a1b4 + a2b3 − a3b2 + a4b1]. Not commutative; i·j = k.
 template <typename T>
-[[nodiscard]] Quaternion<T> operator*(const Quaternion<T>& a, const Quaternion<T>& b) {
+[[nodiscard]] Quaternion<T> operator*(const Quaternion<T>& a, const Quaternion<T>& b) noexcept(detail::nothrow_scalar<T>) {
   return Quaternion<T>(a.w() * b.w() - a.x() * b.x() - a.y() * b.y() - a.z() * b.z(),
                        a.w() * b.x() + a.x() * b.w() + a.y() * b.z() - a.z() * b.y(),
                        a.w() * b.y() - a.x() * b.z() + a.y() * b.w() + a.z() * b.x(),
@@ -115,29 +115,29 @@ template <typename T>
 }
 
 template <typename T>
-[[nodiscard]] Quaternion<T> operator+(Quaternion<T> a, const Quaternion<T>& b) {
+[[nodiscard]] Quaternion<T> operator+(Quaternion<T> a, const Quaternion<T>& b) noexcept(detail::nothrow_scalar<T>) {
   return a += b;
 }
 template <typename T>
-[[nodiscard]] Quaternion<T> operator-(Quaternion<T> a, const Quaternion<T>& b) {
+[[nodiscard]] Quaternion<T> operator-(Quaternion<T> a, const Quaternion<T>& b) noexcept(detail::nothrow_scalar<T>) {
   return a -= b;
 }
 template <typename T>
-[[nodiscard]] Quaternion<T> operator*(const T& s, const Quaternion<T>& q) {
+[[nodiscard]] Quaternion<T> operator*(const T& s, const Quaternion<T>& q) noexcept(detail::nothrow_scalar<T>) {
   return Quaternion<T>(s * q.w(), s * q.x(), s * q.y(), s * q.z());
 }
 template <typename T>
-[[nodiscard]] Quaternion<T> operator*(const Quaternion<T>& q, const T& s) {
+[[nodiscard]] Quaternion<T> operator*(const Quaternion<T>& q, const T& s) noexcept(detail::nothrow_scalar<T>) {
   return s * q;
 }
 
 /// Exact coefficient-wise equality (use is_approx for tolerances).
 template <typename T>
-bool operator==(const Quaternion<T>& a, const Quaternion<T>& b) {
+bool operator==(const Quaternion<T>& a, const Quaternion<T>& b) noexcept(detail::nothrow_scalar<T>) {
   return a.w() == b.w() && a.x() == b.x() && a.y() == b.y() && a.z() == b.z();
 }
 template <typename T>
-bool operator!=(const Quaternion<T>& a, const Quaternion<T>& b) {
+bool operator!=(const Quaternion<T>& a, const Quaternion<T>& b) noexcept(detail::nothrow_scalar<T>) {
   return !(a == b);
 }
 

@@ -15,7 +15,7 @@ namespace quatframe {
 /// θ ∈ [0, π] so that ‖p‖ ≤ 1 (the canonical quaternion; its shadow set −p/‖p‖² is the same
 /// rotation). Computed as −v/(1 + w) for the canonical q = (w, v): no cancellation anywhere.
 template <typename T>
-[[nodiscard]] Vector3<T> mrp_from_quaternion(const Quaternion<T>& q_in) {
+[[nodiscard]] Vector3<T> mrp_from_quaternion(const Quaternion<T>& q_in) noexcept(detail::nothrow_scalar<T>) {
   const Quaternion<T> q = canonical(q_in);
   return (T(-1) / (T(1) + q.w())) * q.vec();
 }

@@ -43,7 +43,7 @@ enum class Perturbation { right, left };
 
 /// [v]×, the skew-symmetric matrix with [v]×·u = v × u.
 template <typename T>
-[[nodiscard]] Matrix3<T> hat(const Vector3<T>& v) {
+[[nodiscard]] Matrix3<T> hat(const Vector3<T>& v) noexcept(quatframe::detail::nothrow_scalar<T>) {
   Matrix3<T> m;
   // clang-format off
   m << T(0),  -v.z(), v.y(),
@@ -56,7 +56,7 @@ template <typename T>
 /// The vector v of a skew-symmetric matrix [v]×; of any other matrix, that of its
 /// skew-symmetric part (m − mᵀ)/2.
 template <typename T>
-[[nodiscard]] Vector3<T> vee(const Matrix3<T>& m) {
+[[nodiscard]] Vector3<T> vee(const Matrix3<T>& m) noexcept(quatframe::detail::nothrow_scalar<T>) {
   return Vector3<T>((m(2, 1) - m(1, 2)) / T(2), (m(0, 2) - m(2, 0)) / T(2), (m(1, 0) - m(0, 1)) / T(2));
 }
 
@@ -64,7 +64,7 @@ namespace detail {
 
 /// Σ c[k]·x^k by Horner's rule.
 template <typename T, std::size_t N>
-[[nodiscard]] T series(const long double (&c)[N], const T& x) {
+[[nodiscard]] T series(const long double (&c)[N], const T& x) noexcept(quatframe::detail::nothrow_scalar<T>) {
   T sum = quatframe::detail::constant<T>(c[N - 1]);
   for (std::size_t k = N - 1; k-- > 0;) {
     sum = sum * x + quatframe::detail::constant<T>(c[k]);
@@ -124,7 +124,7 @@ constexpr long double rate_d2_c[] = {
 
 /// (1 − cos θ)/θ² as a function of x = θ².
 template <typename T>
-[[nodiscard]] T one_minus_cos_over_sq(const T& x) {
+[[nodiscard]] T one_minus_cos_over_sq(const T& x) noexcept(quatframe::detail::nothrow_scalar<T>) {
   using std::cos;
   using std::sqrt;
   if (x < quatframe::detail::constant<T>(series_limit)) return series(one_minus_cos_c, x);
@@ -134,7 +134,7 @@ template <typename T>
 
 /// (θ − sin θ)/θ³ as a function of x = θ².
 template <typename T>
-[[nodiscard]] T theta_minus_sin_over_cube(const T& x) {
+[[nodiscard]] T theta_minus_sin_over_cube(const T& x) noexcept(quatframe::detail::nothrow_scalar<T>) {
   using std::sin;
   using std::sqrt;
   if (x < quatframe::detail::constant<T>(series_limit)) return series(theta_minus_sin_c, x);
@@ -147,7 +147,7 @@ template <typename T>
 /// (sin u − u cos u)/(4u³) ÷ (sin u / u), whose numerator series Σ (−1)^(k+1) 2k u^(2k−2)/(2k+1)!
 /// has no cancellation.
 template <typename T>
-[[nodiscard]] T inverse_jacobian_coefficient(const T& x) {
+[[nodiscard]] T inverse_jacobian_coefficient(const T& x) noexcept(quatframe::detail::nothrow_scalar<T>) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -162,7 +162,7 @@ template <typename T>
 
 /// (2(1 − cos θ) − θ sin θ)/θ⁴ = −(d/dθ of (1 − cos θ)/θ²)/θ, as a function of x = θ².
 template <typename T>
-[[nodiscard]] T rate_coefficient_1(const T& x) {
+[[nodiscard]] T rate_coefficient_1(const T& x) noexcept(quatframe::detail::nothrow_scalar<T>) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -173,7 +173,7 @@ template <typename T>
 
 /// (3 sin θ − θ cos θ − 2θ)/θ⁵ = (d/dθ of (θ − sin θ)/θ³)/θ, as a function of x = θ².
 template <typename T>
-[[nodiscard]] T rate_coefficient_2(const T& x) {
+[[nodiscard]] T rate_coefficient_2(const T& x) noexcept(quatframe::detail::nothrow_scalar<T>) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -200,7 +200,7 @@ template <typename T>
 /// quaternion_from_rotation_vector(φ) without its input check; its matrix is exp(−[φ]×). Exact
 /// at and near φ = 0 (and differentiable there for automatic-differentiation scalars).
 template <typename T>
-[[nodiscard]] Quaternion<T> exp(const Vector3<T>& phi) {
+[[nodiscard]] Quaternion<T> exp(const Vector3<T>& phi) noexcept(quatframe::detail::nothrow_scalar<T>) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -220,7 +220,7 @@ template <typename T>
 /// Exact for tiny angles and near π (through atan2; at exactly π the axis is minus q's vector
 /// part with w ≥ 0).
 template <typename T>
-[[nodiscard]] Vector3<T> log(const Quaternion<T>& q) {
+[[nodiscard]] Vector3<T> log(const Quaternion<T>& q) noexcept(quatframe::detail::nothrow_scalar<T>) {
   using std::atan2;
   using std::sqrt;
   const bool flip = q.w() < T(0);
@@ -240,7 +240,7 @@ template <typename T>
 
 /// Exp(φ) as a rotation matrix, exp(−[φ]×).
 template <typename T>
-[[nodiscard]] Matrix3<T> exp_matrix(const Vector3<T>& phi) {
+[[nodiscard]] Matrix3<T> exp_matrix(const Vector3<T>& phi) noexcept(quatframe::detail::nothrow_scalar<T>) {
   return matrix_from_quaternion(so3::exp(phi));
 }
 
@@ -248,7 +248,7 @@ template <typename T>
 /// Exp(φ) ⊗ Exp(Jr(φ)·δ). It maps the rate of φ to the angular velocity in the right form
 /// (From-frame coordinates). (The literature's Jl, see the file comment.)
 template <typename T>
-[[nodiscard]] Matrix3<T> right_jacobian(const Vector3<T>& phi) {
+[[nodiscard]] Matrix3<T> right_jacobian(const Vector3<T>& phi) noexcept(quatframe::detail::nothrow_scalar<T>) {
   const T x = phi.squaredNorm();
   const Matrix3<T> k = hat(phi);
   return Matrix3<T>::Identity() + detail::one_minus_cos_over_sq(x) * k + detail::theta_minus_sin_over_cube(x) * (k * k);
@@ -258,7 +258,7 @@ template <typename T>
 /// Exp(Jl(φ)·δ) ⊗ Exp(φ). It maps the rate of φ to the angular velocity in the left form
 /// (To-frame coordinates: what a gyroscope in the To frame reads).
 template <typename T>
-[[nodiscard]] Matrix3<T> left_jacobian(const Vector3<T>& phi) {
+[[nodiscard]] Matrix3<T> left_jacobian(const Vector3<T>& phi) noexcept(quatframe::detail::nothrow_scalar<T>) {
   const T x = phi.squaredNorm();
   const Matrix3<T> k = hat(phi);
   return Matrix3<T>::Identity() - detail::one_minus_cos_over_sq(x) * k + detail::theta_minus_sin_over_cube(x) * (k * k);
@@ -266,7 +266,7 @@ template <typename T>
 
 /// Jr(φ)⁻¹ = I − ½[φ]× + (1/θ² − (1+cos θ)/(2θ sin θ))·[φ]×², in closed form; finite for θ < 2π.
 template <typename T>
-[[nodiscard]] Matrix3<T> right_jacobian_inverse(const Vector3<T>& phi) {
+[[nodiscard]] Matrix3<T> right_jacobian_inverse(const Vector3<T>& phi) noexcept(quatframe::detail::nothrow_scalar<T>) {
   const T x = phi.squaredNorm();
   const Matrix3<T> k = hat(phi);
   return Matrix3<T>::Identity() - k / T(2) + detail::inverse_jacobian_coefficient(x) * (k * k);
@@ -274,7 +274,7 @@ template <typename T>
 
 /// Jl(φ)⁻¹ = Jr(−φ)⁻¹ = I + ½[φ]× + (1/θ² − (1+cos θ)/(2θ sin θ))·[φ]×².
 template <typename T>
-[[nodiscard]] Matrix3<T> left_jacobian_inverse(const Vector3<T>& phi) {
+[[nodiscard]] Matrix3<T> left_jacobian_inverse(const Vector3<T>& phi) noexcept(quatframe::detail::nothrow_scalar<T>) {
   const T x = phi.squaredNorm();
   const Matrix3<T> k = hat(phi);
   return Matrix3<T>::Identity() + k / T(2) + detail::inverse_jacobian_coefficient(x) * (k * k);
@@ -283,19 +283,19 @@ template <typename T>
 /// The adjoint Ad(q) = M(q): Exp(Ad(q)·φ) = q ⊗ Exp(φ) ⊗ q⁻¹. It turns a right-form tangent
 /// vector (From-frame coordinates) into the left form (To-frame coordinates).
 template <typename T>
-[[nodiscard]] Matrix3<T> adjoint(const Quaternion<T>& q) {
+[[nodiscard]] Matrix3<T> adjoint(const Quaternion<T>& q) noexcept(quatframe::detail::nothrow_scalar<T>) {
   return matrix_from_quaternion(q);
 }
 
 /// x ⊕ φ: x ⊗ Exp(φ) (right) or Exp(φ) ⊗ x (left).
 template <typename T>
-[[nodiscard]] Quaternion<T> plus(const Quaternion<T>& x, const Vector3<T>& phi, Perturbation form) {
+[[nodiscard]] Quaternion<T> plus(const Quaternion<T>& x, const Vector3<T>& phi, Perturbation form) noexcept(quatframe::detail::nothrow_scalar<T>) {
   return form == Perturbation::right ? x * so3::exp(phi) : so3::exp(phi) * x;
 }
 
 /// y ⊖ x: Log(x⁻¹ ⊗ y) (right) or Log(y ⊗ x⁻¹) (left), so that x ⊕ (y ⊖ x) = ±y.
 template <typename T>
-[[nodiscard]] Vector3<T> minus(const Quaternion<T>& y, const Quaternion<T>& x, Perturbation form) {
+[[nodiscard]] Vector3<T> minus(const Quaternion<T>& y, const Quaternion<T>& x, Perturbation form) noexcept(quatframe::detail::nothrow_scalar<T>) {
   return form == Perturbation::right ? so3::log(x.conjugate() * y) : so3::log(y * x.conjugate());
 }
 
@@ -303,14 +303,14 @@ template <typename T>
 
 /// Exp(φ) and J = d Exp(φ)/dφ: Jr(φ) in the right form, Jl(φ) in the left.
 template <typename T>
-Quaternion<T> exp(const Vector3<T>& phi, Perturbation form, Matrix3<T>& J_out_phi) {
+Quaternion<T> exp(const Vector3<T>& phi, Perturbation form, Matrix3<T>& J_out_phi) noexcept(quatframe::detail::nothrow_scalar<T>) {
   J_out_phi = form == Perturbation::right ? right_jacobian(phi) : left_jacobian(phi);
   return so3::exp(phi);
 }
 
 /// Log(q) and J = d Log(q)/dq: Jr(φ)⁻¹ in the right form, Jl(φ)⁻¹ in the left.
 template <typename T>
-Vector3<T> log(const Quaternion<T>& q, Perturbation form, Matrix3<T>& J_out_q) {
+Vector3<T> log(const Quaternion<T>& q, Perturbation form, Matrix3<T>& J_out_q) noexcept(quatframe::detail::nothrow_scalar<T>) {
   Vector3<T> phi = so3::log(q);
   J_out_q = form == Perturbation::right ? right_jacobian_inverse(phi) : left_jacobian_inverse(phi);
   return phi;
@@ -319,7 +319,7 @@ Vector3<T> log(const Quaternion<T>& q, Perturbation form, Matrix3<T>& J_out_q) {
 /// a ⊗ b with J_out_a and J_out_b: right form M(b)ᵀ and I; left form I and M(a).
 template <typename T>
 Quaternion<T> compose(const Quaternion<T>& a, const Quaternion<T>& b, Perturbation form, Matrix3<T>& J_out_a,
-                      Matrix3<T>& J_out_b) {
+                      Matrix3<T>& J_out_b) noexcept(quatframe::detail::nothrow_scalar<T>) {
   if (form == Perturbation::right) {
     J_out_a = matrix_from_quaternion(b).transpose();
     J_out_b.setIdentity();
@@ -332,7 +332,7 @@ Quaternion<T> compose(const Quaternion<T>& a, const Quaternion<T>& b, Perturbati
 
 /// a⁻¹ (the conjugate of a unit a) with J_out_a: −M(a) in the right form, −M(a)ᵀ in the left.
 template <typename T>
-Quaternion<T> inverse(const Quaternion<T>& a, Perturbation form, Matrix3<T>& J_out_a) {
+Quaternion<T> inverse(const Quaternion<T>& a, Perturbation form, Matrix3<T>& J_out_a) noexcept(quatframe::detail::nothrow_scalar<T>) {
   const Matrix3<T> m = matrix_from_quaternion(a);
   J_out_a = form == Perturbation::right ? Matrix3<T>(-m) : Matrix3<T>(-m.transpose());
   return a.conjugate();
@@ -343,7 +343,7 @@ Quaternion<T> inverse(const Quaternion<T>& a, Perturbation form, Matrix3<T>& J_o
 /// the coordinates of a fixed vector by −δ).
 template <typename T>
 Vector3<T> act(const Quaternion<T>& q, const Vector3<T>& v, Perturbation form, Matrix3<T>& J_out_q,
-               Matrix3<T>& J_out_v) {
+               Matrix3<T>& J_out_v) noexcept(quatframe::detail::nothrow_scalar<T>) {
   const Matrix3<T> m = matrix_from_quaternion(q);
   Vector3<T> out = m * v;
   J_out_q = form == Perturbation::right ? Matrix3<T>(m * hat(v)) : Matrix3<T>(hat(out));
@@ -354,7 +354,7 @@ Vector3<T> act(const Quaternion<T>& q, const Vector3<T>& v, Perturbation form, M
 /// x ⊕ φ with J_out_x and J_out_phi: right form M(Exp φ)ᵀ and Jr(φ); left form M(Exp φ) and Jl(φ).
 template <typename T>
 Quaternion<T> plus(const Quaternion<T>& x, const Vector3<T>& phi, Perturbation form, Matrix3<T>& J_out_x,
-                   Matrix3<T>& J_out_phi) {
+                   Matrix3<T>& J_out_phi) noexcept(quatframe::detail::nothrow_scalar<T>) {
   const Quaternion<T> e = so3::exp(phi);
   const Matrix3<T> m = matrix_from_quaternion(e);
   if (form == Perturbation::right) {
@@ -371,7 +371,7 @@ Quaternion<T> plus(const Quaternion<T>& x, const Vector3<T>& phi, Perturbation f
 /// d the result.
 template <typename T>
 Vector3<T> minus(const Quaternion<T>& y, const Quaternion<T>& x, Perturbation form, Matrix3<T>& J_out_y,
-                 Matrix3<T>& J_out_x) {
+                 Matrix3<T>& J_out_x) noexcept(quatframe::detail::nothrow_scalar<T>) {
   Vector3<T> d = so3::minus(y, x, form);
   if (form == Perturbation::right) {
     J_out_y = right_jacobian_inverse(d);

@@ -1,6 +1,8 @@
 // quatframe: the tolerances that decide whether an input is a rotation.
 #pragma once
 
+#include <type_traits>
+
 #include <Eigen/Core>
 
 namespace quatframe {
@@ -10,7 +12,7 @@ namespace quatframe {
 /// values printed to 7 significant digits, tight enough that no scaled or sheared input
 /// passes. Inputs that pass are normalised exactly, so the tolerance never leaks into a result.
 template <typename T>
-[[nodiscard]] T default_tolerance() {
+[[nodiscard]] T default_tolerance() noexcept(std::is_floating_point_v<T>) {
   using Real = typename Eigen::NumTraits<T>::Real;
   const Real floor = static_cast<Real>(1e-6);
   const Real scaled = Real(64) * Eigen::NumTraits<Real>::epsilon();
@@ -23,7 +25,7 @@ template <typename T>
 /// it the first and third angles are each determined only to about (input error) / distance;
 /// the report changes no angle (see EulerAngles).
 template <typename T>
-[[nodiscard]] T gimbal_lock_tolerance() {
+[[nodiscard]] T gimbal_lock_tolerance() noexcept(std::is_floating_point_v<T>) {
   using Real = typename Eigen::NumTraits<T>::Real;
   const Real floor = static_cast<Real>(1e-7);
   const Real scaled = Real(8) * Eigen::NumTraits<Real>::epsilon();

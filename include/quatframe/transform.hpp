@@ -16,18 +16,18 @@ struct RigidTransform {
   Quaternion<T> rotation;
   Vector3<T> translation = Vector3<T>::Zero();
 
-  [[nodiscard]] static RigidTransform identity() { return {Quaternion<T>(), Vector3<T>::Zero()}; }
+  [[nodiscard]] static RigidTransform identity() noexcept(detail::nothrow_scalar<T>) { return {Quaternion<T>(), Vector3<T>::Zero()}; }
   /// Point: rotate, then translate.
-  [[nodiscard]] Vector3<T> apply_to_point(const Vector3<T>& p_in_From) const { return transform(rotation, p_in_From) + translation; }
+  [[nodiscard]] Vector3<T> apply_to_point(const Vector3<T>& p_in_From) const noexcept(detail::nothrow_scalar<T>) { return transform(rotation, p_in_From) + translation; }
   /// Direction: rotate only.
-  [[nodiscard]] Vector3<T> apply_to_direction(const Vector3<T>& d_in_From) const { return transform(rotation, d_in_From); }
+  [[nodiscard]] Vector3<T> apply_to_direction(const Vector3<T>& d_in_From) const noexcept(detail::nothrow_scalar<T>) { return transform(rotation, d_in_From); }
   /// To ← From becomes From ← To: rotation conjugated, translation −R⁻¹ · t.
-  [[nodiscard]] RigidTransform inverse() const {
+  [[nodiscard]] RigidTransform inverse() const noexcept(detail::nothrow_scalar<T>) {
     const Quaternion<T> inv = rotation.conjugate();
     return {inv, -transform(inv, translation)};
   }
   /// The 4×4 homogeneous matrix [^From_To M, t; 0 0 0 1].
-  [[nodiscard]] Eigen::Matrix<T, 4, 4> matrix() const {
+  [[nodiscard]] Eigen::Matrix<T, 4, 4> matrix() const noexcept(detail::nothrow_scalar<T>) {
     Eigen::Matrix<T, 4, 4> h = Eigen::Matrix<T, 4, 4>::Identity();
     h.template topLeftCorner<3, 3>() = matrix_from_quaternion(rotation);
     h.template topRightCorner<3, 1>() = translation;
@@ -38,7 +38,7 @@ struct RigidTransform {
 /// (C ← B) ∘ (B ← A) = C ← A: rotation ^B_C q ⊗ ^A_B q (renormalised, as FrameRotation's
 /// product, so that chains of transforms stay rigid), translation R_CB · t_BA + t_CB.
 template <typename T>
-[[nodiscard]] RigidTransform<T> operator*(const RigidTransform<T>& C_from_B, const RigidTransform<T>& B_from_A) {
+[[nodiscard]] RigidTransform<T> operator*(const RigidTransform<T>& C_from_B, const RigidTransform<T>& B_from_A) noexcept(detail::nothrow_scalar<T>) {
   return {renormalized(C_from_B.rotation * B_from_A.rotation), C_from_B.apply_to_point(B_from_A.translation)};
 }
 
@@ -77,7 +77,7 @@ class FrameTransform {
   /// From, as the seed builds its frames), and To's origin is the point `origin_of_To` written in
   /// From. The result carries From coordinates to To: p_To = turn · (p_From − origin_of_To).
   [[nodiscard]] static FrameTransform turned_and_moved(const FrameRotation<To, From, T>& turn,
-                                                       const Point<From, T>& origin_of_To) {
+                                                       const Point<From, T>& origin_of_To) noexcept(detail::nothrow_scalar<T>) {
     return FrameTransform(RigidTransform<T>{turn.quaternion(), -(turn * origin_of_To.coords())});
   }
   /// Refused: a transform of other frames or scalar type (the message says which).
@@ -86,7 +86,7 @@ class FrameTransform {
   FrameTransform(const FrameTransform<OtherTo, OtherFrom, U>&) {  // NOLINT(google-explicit-constructor): refuses
     detail::refuse_other_frames<To, From, T, OtherTo, OtherFrom, U>();
   }
-  [[nodiscard]] static FrameTransform identity() { return FrameTransform(); }
+  [[nodiscard]] static FrameTransform identity() noexcept(detail::nothrow_scalar<T>) { return FrameTransform(); }
   /// From a homogeneous matrix [^From_To M, origin of From in To; 0 0 0 1], validated
   /// (see rigid_transform_from_matrix).
   [[nodiscard]] static FrameTransform from_matrix(const Eigen::Matrix<T, 4, 4>& h, const T& tol = default_tolerance<T>()) {
@@ -107,20 +107,20 @@ class FrameTransform {
   /// From an untyped transform whose frames the caller vouches for.
   [[nodiscard]] static FrameTransform from_rigid_transform(const RigidTransform<T>& t) { return FrameTransform(t); }
 
-  [[nodiscard]] FrameRotation<To, From, T> rotation() const {
+  [[nodiscard]] FrameRotation<To, From, T> rotation() const noexcept(detail::nothrow_scalar<T>) {
     return FrameRotation<To, From, T>::from_unit_quaternion_unchecked(t_.rotation);
   }
   /// From's origin in To.
-  [[nodiscard]] Point<To, T> origin() const { return Point<To, T>(t_.translation); }
-  [[nodiscard]] const RigidTransform<T>& rigid_transform() const { return t_; }
-  [[nodiscard]] Eigen::Matrix<T, 4, 4> matrix() const { return t_.matrix(); }
+  [[nodiscard]] Point<To, T> origin() const noexcept(detail::nothrow_scalar<T>) { return Point<To, T>(t_.translation); }
+  [[nodiscard]] const RigidTransform<T>& rigid_transform() const noexcept(detail::nothrow_scalar<T>) { return t_; }
+  [[nodiscard]] Eigen::Matrix<T, 4, 4> matrix() const noexcept(detail::nothrow_scalar<T>) { return t_.matrix(); }
 
-  [[nodiscard]] FrameTransform<From, To, T> inverse() const {
+  [[nodiscard]] FrameTransform<From, To, T> inverse() const noexcept(detail::nothrow_scalar<T>) {
     return FrameTransform<From, To, T>::from_rigid_transform(t_.inverse());
   }
 
   template <typename RhsTo, typename RhsFrom>
-  [[nodiscard]] FrameTransform<To, RhsFrom, T> operator*(const FrameTransform<RhsTo, RhsFrom, T>& rhs) const {
+  [[nodiscard]] FrameTransform<To, RhsFrom, T> operator*(const FrameTransform<RhsTo, RhsFrom, T>& rhs) const noexcept(detail::nothrow_scalar<T>) {
     static_assert(std::is_same_v<From, RhsTo>,
                   "quatframe: frames do not chain: in FrameTransform<C, B> * FrameTransform<B, A> the left "
                   "side's From frame must be the right side's To frame");
@@ -142,19 +142,19 @@ class FrameTransform {
   };
   /// self ⊕ (turn, shift): rotation().plus(turn), origin() + shift.
   template <typename F>
-  [[nodiscard]] FrameTransform plus(const Tangent<F, T>& turn, const Direction<To, T>& shift) const {
+  [[nodiscard]] FrameTransform plus(const Tangent<F, T>& turn, const Direction<To, T>& shift) const noexcept(detail::nothrow_scalar<T>) {
     return FrameTransform(rotation().plus(turn), origin() + shift);
   }
   /// self ⊖ x = (rotation().minus<F>(x.rotation()), origin() − x.origin()), so that
   /// x.plus(d.turn, d.shift) is self.
   template <typename F>
-  [[nodiscard]] Delta<F> minus(const FrameTransform& x) const {
+  [[nodiscard]] Delta<F> minus(const FrameTransform& x) const noexcept(detail::nothrow_scalar<T>) {
     return {rotation().template minus<F>(x.rotation()), origin() - x.origin()};
   }
 
   /// A point is rotated and translated, a direction only rotated; the vector must be in From.
   template <typename F, typename K>
-  [[nodiscard]] FrameVector<To, K, T> operator*(const FrameVector<F, K, T>& v) const {
+  [[nodiscard]] FrameVector<To, K, T> operator*(const FrameVector<F, K, T>& v) const noexcept(detail::nothrow_scalar<T>) {
     static_assert(std::is_same_v<F, From>, "quatframe: the vector is not in the transform's From frame");
     if constexpr (std::is_same_v<K, point_kind>) {
       return FrameVector<To, K, T>(t_.apply_to_point(v.coords()));
@@ -170,13 +170,13 @@ class FrameTransform {
   }
 
  private:
-  explicit FrameTransform(const RigidTransform<T>& t) : t_(t) {}
+  explicit FrameTransform(const RigidTransform<T>& t) noexcept(detail::nothrow_scalar<T>) : t_(t) {}
   RigidTransform<T> t_ = RigidTransform<T>::identity();
 };
 
 /// A pure rotation moves points and directions alike (the two frames share their origin).
 template <typename To, typename From, typename T, typename F, typename K>
-[[nodiscard]] FrameVector<To, K, T> operator*(const FrameRotation<To, From, T>& r, const FrameVector<F, K, T>& v) {
+[[nodiscard]] FrameVector<To, K, T> operator*(const FrameRotation<To, From, T>& r, const FrameVector<F, K, T>& v) noexcept(detail::nothrow_scalar<T>) {
   static_assert(std::is_same_v<F, From>, "quatframe: the vector is not in the rotation's From frame");
   return FrameVector<To, K, T>(r * v.coords());
 }

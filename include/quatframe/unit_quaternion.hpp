@@ -48,7 +48,7 @@ void check_unit_quaternion(const Quaternion<T>& q, const T& tol = default_tolera
 /// The sign-canonical form of a rotation quaternion (q and −q are the same rotation):
 /// w > 0, or w = 0 and the first non-zero of x, y, z positive.
 template <typename T>
-[[nodiscard]] Quaternion<T> canonical(const Quaternion<T>& q) {
+[[nodiscard]] Quaternion<T> canonical(const Quaternion<T>& q) noexcept(detail::nothrow_scalar<T>) {
   const bool flip =
       q.w() < T(0) ||
       (q.w() == T(0) && (q.x() < T(0) || (q.x() == T(0) && (q.y() < T(0) || (q.y() == T(0) && q.z() < T(0))))));
@@ -61,7 +61,7 @@ template <typename T>
 /// products in the same spirit; scipy normalises each one). No square root, no division; not
 /// meant for a q far from unit (a zero q stays zero).
 template <typename T>
-[[nodiscard]] Quaternion<T> renormalized(const Quaternion<T>& q) {
+[[nodiscard]] Quaternion<T> renormalized(const Quaternion<T>& q) noexcept(detail::nothrow_scalar<T>) {
   // The squared norm as a tree, (w² + x²) + (y² + z²): a shorter dependency chain than a sum in order.
   const T n2 = (q.w() * q.w() + q.x() * q.x()) + (q.y() * q.y() + q.z() * q.z());
   const T scale = T(1.5) - T(0.5) * n2;
@@ -72,7 +72,7 @@ template <typename T>
 /// it carries the coordinates ^A v of a vector to ^B v. Evaluated as
 /// v + 2w(u × v) + 2u × (u × v) with u the vector part: 15 multiplications, same result.
 template <typename T, typename Derived>
-[[nodiscard]] Vector3<T> transform(const Quaternion<T>& q, const Eigen::MatrixBase<Derived>& v) {
+[[nodiscard]] Vector3<T> transform(const Quaternion<T>& q, const Eigen::MatrixBase<Derived>& v) noexcept(detail::nothrow_scalar<T>) {
   const T &w = q.w(), &ux = q.x(), &uy = q.y(), &uz = q.z();
   const T &x = v(0), &y = v(1), &z = v(2);  // references: no copy for a Jet or AutoDiff scalar
   // t = 2 u × v; result = v + w t + u × t, written out so the compiler keeps it in registers.

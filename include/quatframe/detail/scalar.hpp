@@ -14,6 +14,12 @@
 
 namespace quatframe::detail {
 
+/// True for the scalar types whose arithmetic cannot throw (the built-in floating types): the
+/// functions that validate nothing are noexcept(nothrow_scalar<T>). An automatic-differentiation
+/// scalar may allocate (AutoDiffScalar with dynamic derivatives), so it gets no promise.
+template <typename T>
+inline constexpr bool nothrow_scalar = std::is_floating_point_v<T>;
+
 template <typename T, typename = void>
 struct has_value_member : std::false_type {};
 template <typename T>
