@@ -40,7 +40,9 @@ const nlohmann::json& reference() {
 }
 
 V vec3(const nlohmann::json& j) { return V(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); }
-Q quat(const nlohmann::json& j) { return Q(j[0].get<double>(), j[1].get<double>(), j[2].get<double>(), j[3].get<double>()); }
+Q quat(const nlohmann::json& j) {
+  return Q(j[0].get<double>(), j[1].get<double>(), j[2].get<double>(), j[3].get<double>());
+}
 M mat3(const nlohmann::json& j) {
   M m;
   for (int r = 0; r < 3; ++r)
@@ -98,8 +100,8 @@ TEST(Slerp, ShortestPathAndStableAtTheExtremes) {
   // Constant rate: the angle to q0 grows linearly.
   const Q q2 = q0 * so3::exp(V(0.4, 0.1, -1.0));
   for (double t : {0.1, 0.25, 0.6}) {
-    EXPECT_NEAR(so3::minus(quatframe::slerp(q0, q2, t), q0, so3::Perturbation::right).norm(), t * V(0.4, 0.1, -1.0).norm(),
-                4 * eps);
+    EXPECT_NEAR(so3::minus(quatframe::slerp(q0, q2, t), q0, so3::Perturbation::right).norm(),
+                t * V(0.4, 0.1, -1.0).norm(), 4 * eps);
   }
 }
 
@@ -122,8 +124,8 @@ TEST(Mean, SignInvariantAndHandSolved) {
   EXPECT_TRUE(same_rotation(quatframe::chordal_mean<double>({plus, minus}), Q(1, 0, 0, 0), 4 * eps));
   EXPECT_TRUE(same_rotation(quatframe::chordal_mean<double>({plus, Q(-minus)}), Q(1, 0, 0, 0), 4 * eps));
   const double psi = 0.5 * std::atan2(2 * (3 - 1) * c * s, (3 + 1) * (c * c - s * s));
-  EXPECT_TRUE(same_rotation(quatframe::chordal_mean<double>({plus, minus}, {3, 1}), Q(std::cos(psi), 0, 0, std::sin(psi)),
-                            4 * eps));
+  EXPECT_TRUE(same_rotation(quatframe::chordal_mean<double>({plus, minus}, {3, 1}),
+                            Q(std::cos(psi), 0, 0, std::sin(psi)), 4 * eps));
   // Geodesic mean of ±θ weighted 3:1 about one axis: the weighted mean angle, θ·(3 − 1)/4.
   const auto g = quatframe::geodesic_mean<double>({plus, minus}, {3, 1});
   EXPECT_TRUE(g.converged);
@@ -179,7 +181,10 @@ TEST(Mean, BadInputIsRejected) {
   acc.add(Q(1, 0, 0, 0), 0);
   EXPECT_EQ(code_of([&] { (void)acc.mean(); }), ErrorCode::too_few);  // zero total weight
   // Two rotations a half turn apart, equal weights: every point between is as near.
-  EXPECT_EQ(code_of([] { (void)quatframe::chordal_mean<double>({Q(1, 0, 0, 0), Q(0, 1, 0, 0)}); }), ErrorCode::singular);
+  EXPECT_EQ(code_of([] {
+              (void)quatframe::chordal_mean<double>({Q(1, 0, 0, 0), Q(0, 1, 0, 0)});
+            }),
+            ErrorCode::singular);
   EXPECT_EQ(code_of([] { (void)quatframe::chordal_mean<double>({Q(1, 0, 0, 0)}, {1, 2}); }), ErrorCode::too_few);
 }
 
@@ -237,7 +242,9 @@ TEST(Align, OnePairAndParallelPairsGiveTheMinimalRotation) {
   const V axis = so3::log(r.rotation);
   EXPECT_LE(axis.normalized().cross(a.cross(b).normalized()).norm(), 4 * eps);
   // Parallel copies (weighted, scaled, one reversed in both frames) change nothing.
-  const auto r2 = quatframe::align_directions<double>({a, 2 * a, -a}, {b.normalized() * a.norm(), 2 * b.normalized() * a.norm(), -b.normalized() * a.norm()}, {1, 0.5, 3});
+  const auto r2 = quatframe::align_directions<double>(
+      {a, 2 * a, -a}, {b.normalized() * a.norm(), 2 * b.normalized() * a.norm(), -b.normalized() * a.norm()},
+      {1, 0.5, 3});
   EXPECT_FALSE(r2.unique);
   EXPECT_TRUE(same_rotation(r2.rotation, r.rotation, 8 * eps));
   EXPECT_LE(r2.rssd, 1e-14);
@@ -288,9 +295,12 @@ TEST(Align, CovarianceMatchesTheScatterOfNoisyEstimates) {
 TEST(Align, BadInputIsRejected) {
   EXPECT_EQ(code_of([] { (void)quatframe::align_directions<double>({}, {}); }), ErrorCode::too_few);
   EXPECT_EQ(code_of([] { (void)quatframe::align_directions<double>({V(1, 0, 0)}, {}); }), ErrorCode::too_few);
-  EXPECT_EQ(code_of([] { (void)quatframe::align_directions<double>({V(1, 0, 0)}, {V(1, 0, 0)}, {-1}); }), ErrorCode::bad_weight);
-  EXPECT_EQ(code_of([] { (void)quatframe::align_directions<double>({V(1, 0, 0)}, {V(1, 0, 0)}, {0}); }), ErrorCode::too_few);
-  EXPECT_EQ(code_of([] { (void)quatframe::align_directions<double>({V(0, 0, 0)}, {V(1, 0, 0)}); }), ErrorCode::zero_norm);
+  EXPECT_EQ(code_of([] { (void)quatframe::align_directions<double>({V(1, 0, 0)}, {V(1, 0, 0)}, {-1}); }),
+            ErrorCode::bad_weight);
+  EXPECT_EQ(code_of([] { (void)quatframe::align_directions<double>({V(1, 0, 0)}, {V(1, 0, 0)}, {0}); }),
+            ErrorCode::too_few);
+  EXPECT_EQ(code_of([] { (void)quatframe::align_directions<double>({V(0, 0, 0)}, {V(1, 0, 0)}); }),
+            ErrorCode::zero_norm);
   EXPECT_EQ(code_of([] { (void)quatframe::align_directions<double>({V(std::nan(""), 0, 0)}, {V(1, 0, 0)}); }),
             ErrorCode::non_finite);
   EXPECT_EQ(code_of([] { (void)quatframe::minimal_rotation(V(0, 0, 0), V(1, 0, 0)); }), ErrorCode::zero_norm);
@@ -345,7 +355,8 @@ TEST(Spline, PassesThroughTheKeysWithContinuousVelocityAndAcceleration) {
   }
   const quatframe::QuaternionSpline<double> spline(times, keys);
   EXPECT_GT(spline.iterations(), 1);
-  for (std::size_t i = 0; i < times.size(); ++i) EXPECT_TRUE(same_rotation(spline.rotation(times[i]), keys[i], 1e-14)) << i;
+  for (std::size_t i = 0; i < times.size(); ++i)
+    EXPECT_TRUE(same_rotation(spline.rotation(times[i]), keys[i], 1e-14)) << i;
   double h = 1e-9;  // across each key: a jump would be O(1), smooth change is O(h)
   for (std::size_t i = 1; i + 1 < times.size(); ++i) {
     const double t = times[i];

@@ -63,12 +63,15 @@ TEST(Jet, So3JacobiansAreJetsDerivatives) {
       // compose: (q ⊕ δ) ⊗ p ⊖ q ⊗ p and q ⊗ (p ⊕ δ) ⊖ q ⊗ p
       (void)so3::compose(q, p, form, ja, jb);
       const Quaternion<J> qp = lift(q * p);
-      EXPECT_TRUE(near_mat(derivatives(so3::minus(so3::plus(lift(q), variables(), form) * lift(p), qp, form)), ja, 1e-13));
-      EXPECT_TRUE(near_mat(derivatives(so3::minus(lift(q) * so3::plus(lift(p), variables(), form), qp, form)), jb, 1e-13));
+      EXPECT_TRUE(
+          near_mat(derivatives(so3::minus(so3::plus(lift(q), variables(), form) * lift(p), qp, form)), ja, 1e-13));
+      EXPECT_TRUE(
+          near_mat(derivatives(so3::minus(lift(q) * so3::plus(lift(p), variables(), form), qp, form)), jb, 1e-13));
       // inverse: (q ⊕ δ)⁻¹ ⊖ q⁻¹
       (void)so3::inverse(q, form, ja);
-      EXPECT_TRUE(near_mat(derivatives(so3::minus(so3::plus(lift(q), variables(), form).conjugate(), lift(q.conjugate()), form)),
-                           ja, 1e-13));
+      EXPECT_TRUE(near_mat(
+          derivatives(so3::minus(so3::plus(lift(q), variables(), form).conjugate(), lift(q.conjugate()), form)), ja,
+          1e-13));
     }
   }
 }

@@ -33,8 +33,8 @@ const LD pi = 3.141592653589793238462643383279502884L;
 std::vector<V3> tangent_cases() {
   std::vector<V3> cases;
   const V3 axis = V3(0.3L, -0.5L, 0.8L).normalized();
-  for (LD angle : {0.0L, 1e-12L, 1e-7L, 1e-3L, 0.3L, 1.0L, 2.0L, 2.9999999L, 3.0L, 3.0000001L, 3.1L,
-                   3.141592653L, pi - 1e-9L, pi}) {
+  for (LD angle : {0.0L, 1e-12L, 1e-7L, 1e-3L, 0.3L, 1.0L, 2.0L, 2.9999999L, 3.0L, 3.0000001L, 3.1L, 3.141592653L,
+                   pi - 1e-9L, pi}) {
     cases.push_back(angle * axis);
   }
   std::mt19937_64 gen(20261214);
@@ -143,14 +143,18 @@ TEST(So3, PlusMinusRoundTrip) {
 TEST(So3, RightAndLeftJacobiansMatchNumericalDifferentiation) {
   for (const V3& phi : tangent_cases()) {
     // Exp(φ + δ) ⊖ Exp(φ) in each form.
-    const M3 jr = numeric_jacobian([&](const V3& d) { return so3::minus(so3::exp(V3(phi + d)), so3::exp(phi), Perturbation::right); });
-    const M3 jl = numeric_jacobian([&](const V3& d) { return so3::minus(so3::exp(V3(phi + d)), so3::exp(phi), Perturbation::left); });
+    const M3 jr = numeric_jacobian(
+        [&](const V3& d) { return so3::minus(so3::exp(V3(phi + d)), so3::exp(phi), Perturbation::right); });
+    const M3 jl = numeric_jacobian(
+        [&](const V3& d) { return so3::minus(so3::exp(V3(phi + d)), so3::exp(phi), Perturbation::left); });
     EXPECT_TRUE(near_mat(so3::right_jacobian(phi), jr, 1e-10)) << phi.transpose();
     EXPECT_TRUE(near_mat(so3::left_jacobian(phi), jl, 1e-10)) << phi.transpose();
     if (phi.norm() < pi - 1e-3L) {
       const Quaternion<LD> q = so3::exp(phi);
-      const M3 jri = numeric_jacobian([&](const V3& d) { return V3(so3::log(so3::plus(q, d, Perturbation::right)) - phi); });
-      const M3 jli = numeric_jacobian([&](const V3& d) { return V3(so3::log(so3::plus(q, d, Perturbation::left)) - phi); });
+      const M3 jri =
+          numeric_jacobian([&](const V3& d) { return V3(so3::log(so3::plus(q, d, Perturbation::right)) - phi); });
+      const M3 jli =
+          numeric_jacobian([&](const V3& d) { return V3(so3::log(so3::plus(q, d, Perturbation::left)) - phi); });
       EXPECT_TRUE(near_mat(so3::right_jacobian_inverse(phi), jri, 1e-9)) << phi.transpose();
       EXPECT_TRUE(near_mat(so3::left_jacobian_inverse(phi), jli, 1e-9)) << phi.transpose();
     }
@@ -183,38 +187,57 @@ TEST(So3, OperationJacobiansMatchNumericalDifferentiation) {
       const Quaternion<LD> a = qs[i], b = qs[i + 1];
       M3 ja, jb;
       const Quaternion<LD> c = so3::compose(a, b, form, ja, jb);
-      EXPECT_TRUE(near_mat(ja, numeric_jacobian([&](const V3& d) { return so3::minus(so3::plus(a, d, form) * b, c, form); }), 1e-9));
-      EXPECT_TRUE(near_mat(jb, numeric_jacobian([&](const V3& d) { return so3::minus(a * so3::plus(b, d, form), c, form); }), 1e-9));
+      EXPECT_TRUE(near_mat(
+          ja, numeric_jacobian([&](const V3& d) { return so3::minus(so3::plus(a, d, form) * b, c, form); }), 1e-9));
+      EXPECT_TRUE(near_mat(
+          jb, numeric_jacobian([&](const V3& d) { return so3::minus(a * so3::plus(b, d, form), c, form); }), 1e-9));
 
       M3 ji;
       const Quaternion<LD> inv = so3::inverse(a, form, ji);
-      EXPECT_TRUE(near_mat(ji, numeric_jacobian([&](const V3& d) { return so3::minus(so3::plus(a, d, form).conjugate(), inv, form); }), 1e-9));
+      EXPECT_TRUE(near_mat(
+          ji, numeric_jacobian([&](const V3& d) { return so3::minus(so3::plus(a, d, form).conjugate(), inv, form); }),
+          1e-9));
 
       M3 jq, jv;
       const V3 out = so3::act(a, v, form, jq, jv);
       EXPECT_TRUE(near_mat(out, quatframe::transform(a, v), 1e-17));
-      EXPECT_TRUE(near_mat(jq, numeric_jacobian([&](const V3& d) { return V3(quatframe::transform(so3::plus(a, d, form), v) - out); }), 1e-9));
-      EXPECT_TRUE(near_mat(jv, numeric_jacobian([&](const V3& d) { return V3(quatframe::transform(a, V3(v + d)) - out); }), 1e-9));
+      EXPECT_TRUE(near_mat(
+          jq, numeric_jacobian([&](const V3& d) { return V3(quatframe::transform(so3::plus(a, d, form), v) - out); }),
+          1e-9));
+      EXPECT_TRUE(near_mat(
+          jv, numeric_jacobian([&](const V3& d) { return V3(quatframe::transform(a, V3(v + d)) - out); }), 1e-9));
 
       const V3 phi = so3::log(b);
       M3 jx, jphi;
       const Quaternion<LD> p = so3::plus(a, phi, form, jx, jphi);
-      EXPECT_TRUE(near_mat(jx, numeric_jacobian([&](const V3& d) { return so3::minus(so3::plus(so3::plus(a, d, form), phi, form), p, form); }), 1e-9));
-      EXPECT_TRUE(near_mat(jphi, numeric_jacobian([&](const V3& d) { return so3::minus(so3::plus(a, V3(phi + d), form), p, form); }), 1e-9));
+      EXPECT_TRUE(near_mat(jx, numeric_jacobian([&](const V3& d) {
+                             return so3::minus(so3::plus(so3::plus(a, d, form), phi, form), p, form);
+                           }),
+                           1e-9));
+      EXPECT_TRUE(near_mat(
+          jphi, numeric_jacobian([&](const V3& d) { return so3::minus(so3::plus(a, V3(phi + d), form), p, form); }),
+          1e-9));
 
       M3 jy, jxm;
       const V3 m = so3::minus(b, a, form, jy, jxm);
       if (m.norm() < pi - 1e-3L) {
-        EXPECT_TRUE(near_mat(jy, numeric_jacobian([&](const V3& d) { return V3(so3::minus(so3::plus(b, d, form), a, form) - m); }), 1e-9));
-        EXPECT_TRUE(near_mat(jxm, numeric_jacobian([&](const V3& d) { return V3(so3::minus(b, so3::plus(a, d, form), form) - m); }), 1e-9));
+        EXPECT_TRUE(near_mat(
+            jy, numeric_jacobian([&](const V3& d) { return V3(so3::minus(so3::plus(b, d, form), a, form) - m); }),
+            1e-9));
+        EXPECT_TRUE(near_mat(
+            jxm, numeric_jacobian([&](const V3& d) { return V3(so3::minus(b, so3::plus(a, d, form), form) - m); }),
+            1e-9));
       }
 
       M3 je, jlg;
       so3::exp(phi, form, je);
-      EXPECT_TRUE(near_mat(je, numeric_jacobian([&](const V3& d) { return so3::minus(so3::exp(V3(phi + d)), so3::exp(phi), form); }), 1e-9));
+      EXPECT_TRUE(near_mat(
+          je, numeric_jacobian([&](const V3& d) { return so3::minus(so3::exp(V3(phi + d)), so3::exp(phi), form); }),
+          1e-9));
       if (phi.norm() < pi - 1e-3L) {
         so3::log(b, form, jlg);
-        EXPECT_TRUE(near_mat(jlg, numeric_jacobian([&](const V3& d) { return V3(so3::log(so3::plus(b, d, form)) - phi); }), 1e-9));
+        EXPECT_TRUE(near_mat(
+            jlg, numeric_jacobian([&](const V3& d) { return V3(so3::log(so3::plus(b, d, form)) - phi); }), 1e-9));
       }
     }
   }
@@ -268,7 +291,8 @@ TEST(So3AutoDiff, JacobiansAgreeWithTheClosedForms) {
       // d act(q ⊕ δ, v)/dδ
       Eigen::Matrix3d jq, jv;
       so3::act(q, v, form, jq, jv);
-      const AV3 moved = quatframe::transform(so3::plus(lift(q), variables(Eigen::Vector3d::Zero()), form), v.cast<AD>());
+      const AV3 moved =
+          quatframe::transform(so3::plus(lift(q), variables(Eigen::Vector3d::Zero()), form), v.cast<AD>());
       EXPECT_TRUE(near_mat(derivatives(moved), jq, 1e-14)) << phi.transpose();
       // d Exp(φ + δ) ⊖ Exp(φ) / dδ = Jr or Jl
       Eigen::Matrix3d je;
@@ -312,7 +336,9 @@ TEST(So3AutoDiff, FromMatrixAndEulerFromMatrixDerivativesMatchCentralDifferences
   const auto q = quatframe::FrameRotation<To, From, AD>::from_matrix(m).quaternion();
   const auto e = quatframe::euler_from_matrix(m, quatframe::EulerSequence::zyx(), quatframe::EulerFrame::intrinsic);
   const auto q_of = [&](const Eigen::Vector3d& d) {
-    return quatframe::FrameRotation<To, From>::from_matrix(so3::exp_matrix(Eigen::Vector3d(phi + d))).quaternion().wxyz();
+    return quatframe::FrameRotation<To, From>::from_matrix(so3::exp_matrix(Eigen::Vector3d(phi + d)))
+        .quaternion()
+        .wxyz();
   };
   const auto e_of = [&](const Eigen::Vector3d& d) {
     return quatframe::euler_from_matrix(so3::exp_matrix(Eigen::Vector3d(phi + d)), quatframe::EulerSequence::zyx(),

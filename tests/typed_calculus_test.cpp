@@ -57,8 +57,7 @@ TEST(TypedCalculus, PlusTurnsTheToFrameInEitherFramesCoordinates) {
   for (int i = 0; i < 50; ++i) {
     const auto G_to_B = FrameRotation<B, G>::random(gen);
     const V omega_dt(0.01 * i - 0.2, 0.3, -0.05 * i);
-    const auto B_to_later =
-        FrameRotation<Later, B>::from_axis_angle(omega_dt.normalized(), omega_dt.norm());
+    const auto B_to_later = FrameRotation<Later, B>::from_axis_angle(omega_dt.normalized(), omega_dt.norm());
     const Quaternion<double> want = (B_to_later * G_to_B).quaternion();
     // Left form: the tangent written in B (the To frame).
     EXPECT_TRUE(same_rotation(G_to_B.plus(Tangent<B>(omega_dt)).quaternion(), want, 4 * eps)) << i;
@@ -108,37 +107,40 @@ TEST(TypedCalculus, JacobiansMatchCentralDifferencesInBothForms) {
       Jacobian<B, B, L> jx, jphi;
       const RL out = x.plus(Tangent<B, L>(phi), jx, jphi);
       EXPECT_TRUE(same_rotation(out.quaternion(), x.plus(Tangent<B, L>(phi)).quaternion(), 1e-18));
-      EXPECT_TRUE(near_mat(jx.matrix().cast<double>(),
-                           numeric([&](const T3& d) {
+      EXPECT_TRUE(near_mat(jx.matrix().cast<double>(), numeric([&](const T3& d) {
                              return x.plus(Tangent<B, L>(d)).plus(Tangent<B, L>(phi)).template minus<B>(out).coords();
                            }),
                            1e-9));
-      EXPECT_TRUE(near_mat(jphi.matrix().cast<double>(),
-                           numeric([&](const T3& d) { return x.plus(Tangent<B, L>(T3(phi + d))).template minus<B>(out).coords(); }),
+      EXPECT_TRUE(near_mat(jphi.matrix().cast<double>(), numeric([&](const T3& d) {
+                             return x.plus(Tangent<B, L>(T3(phi + d))).template minus<B>(out).coords();
+                           }),
                            1e-9));
       Jacobian<G, G, L> jxr, jphir;
       const RL outr = x.plus(Tangent<G, L>(phi), jxr, jphir);
-      EXPECT_TRUE(near_mat(jxr.matrix().cast<double>(),
-                           numeric([&](const T3& d) {
+      EXPECT_TRUE(near_mat(jxr.matrix().cast<double>(), numeric([&](const T3& d) {
                              return x.plus(Tangent<G, L>(d)).plus(Tangent<G, L>(phi)).template minus<G>(outr).coords();
                            }),
                            1e-9));
-      EXPECT_TRUE(near_mat(jphir.matrix().cast<double>(),
-                           numeric([&](const T3& d) { return x.plus(Tangent<G, L>(T3(phi + d))).template minus<G>(outr).coords(); }),
+      EXPECT_TRUE(near_mat(jphir.matrix().cast<double>(), numeric([&](const T3& d) {
+                             return x.plus(Tangent<G, L>(T3(phi + d))).template minus<G>(outr).coords();
+                           }),
                            1e-9));
     }
     {
       Jacobian<B, B, L> jy, jx;
       const Tangent<B, L> d0 = y.minus<B>(x, jy, jx);
       EXPECT_TRUE(near_mat(jy.matrix().cast<double>(),
-                           numeric([&](const T3& d) { return y.plus(Tangent<B, L>(d)).template minus<B>(x).coords(); }), 1e-9));
+                           numeric([&](const T3& d) { return y.plus(Tangent<B, L>(d)).template minus<B>(x).coords(); }),
+                           1e-9));
       EXPECT_TRUE(near_mat(jx.matrix().cast<double>(),
-                           numeric([&](const T3& d) { return y.template minus<B>(x.plus(Tangent<B, L>(d))).coords(); }), 1e-9));
+                           numeric([&](const T3& d) { return y.template minus<B>(x.plus(Tangent<B, L>(d))).coords(); }),
+                           1e-9));
       EXPECT_TRUE(near_mat(d0.coords().cast<double>(), y.minus<B>(x).coords().cast<double>(), 0));
       Jacobian<G, G, L> jl;
       (void)x.log<G>(jl);
       EXPECT_TRUE(near_mat(jl.matrix().cast<double>(),
-                           numeric([&](const T3& d) { return x.plus(Tangent<G, L>(d)).template log<G>().coords(); }), 1e-9));
+                           numeric([&](const T3& d) { return x.plus(Tangent<G, L>(d)).template log<G>().coords(); }),
+                           1e-9));
     }
     {
       // act: d(R·v)/d(R perturbed in B) and d(R·v)/dv.
@@ -158,13 +160,15 @@ TEST(TypedCalculus, JacobiansMatchCentralDifferencesInBothForms) {
       // inverse: right form G → the inverse's From (B); left form B → G.
       Jacobian<B, G, L> jright;
       const FrameRotation<G, B, L> inv = x.inverse(jright);
-      EXPECT_TRUE(near_mat(jright.matrix().cast<double>(),
-                           numeric([&](const T3& d) { return x.plus(Tangent<G, L>(d)).inverse().template minus<B>(inv).coords(); }),
+      EXPECT_TRUE(near_mat(jright.matrix().cast<double>(), numeric([&](const T3& d) {
+                             return x.plus(Tangent<G, L>(d)).inverse().template minus<B>(inv).coords();
+                           }),
                            1e-9));
       Jacobian<G, B, L> jleft;
       (void)x.inverse(jleft);
-      EXPECT_TRUE(near_mat(jleft.matrix().cast<double>(),
-                           numeric([&](const T3& d) { return x.plus(Tangent<B, L>(d)).inverse().template minus<G>(inv).coords(); }),
+      EXPECT_TRUE(near_mat(jleft.matrix().cast<double>(), numeric([&](const T3& d) {
+                             return x.plus(Tangent<B, L>(d)).inverse().template minus<G>(inv).coords();
+                           }),
                            1e-9));
     }
     {
@@ -173,17 +177,21 @@ TEST(TypedCalculus, JacobiansMatchCentralDifferencesInBothForms) {
       Jacobian<G, G, L> jb;
       const FrameRotation<S, G, L> ab = compose(a, x, ja, jb);
       EXPECT_TRUE(same_rotation(ab.quaternion(), (a * x).quaternion(), 1e-18));
-      EXPECT_TRUE(near_mat(ja.matrix().cast<double>(),
-                           numeric([&](const T3& d) { return (a.plus(Tangent<B, L>(d)) * x).template minus<G>(ab).coords(); }), 1e-9));
-      EXPECT_TRUE(near_mat(jb.matrix().cast<double>(),
-                           numeric([&](const T3& d) { return (a * x.plus(Tangent<G, L>(d))).template minus<G>(ab).coords(); }), 1e-9));
+      EXPECT_TRUE(near_mat(
+          ja.matrix().cast<double>(),
+          numeric([&](const T3& d) { return (a.plus(Tangent<B, L>(d)) * x).template minus<G>(ab).coords(); }), 1e-9));
+      EXPECT_TRUE(near_mat(
+          jb.matrix().cast<double>(),
+          numeric([&](const T3& d) { return (a * x.plus(Tangent<G, L>(d))).template minus<G>(ab).coords(); }), 1e-9));
       Jacobian<S, S, L> jal;
       Jacobian<S, B, L> jbl;
       (void)compose(a, x, jal, jbl);
-      EXPECT_TRUE(near_mat(jal.matrix().cast<double>(),
-                           numeric([&](const T3& d) { return (a.plus(Tangent<S, L>(d)) * x).template minus<S>(ab).coords(); }), 1e-9));
-      EXPECT_TRUE(near_mat(jbl.matrix().cast<double>(),
-                           numeric([&](const T3& d) { return (a * x.plus(Tangent<B, L>(d))).template minus<S>(ab).coords(); }), 1e-9));
+      EXPECT_TRUE(near_mat(
+          jal.matrix().cast<double>(),
+          numeric([&](const T3& d) { return (a.plus(Tangent<S, L>(d)) * x).template minus<S>(ab).coords(); }), 1e-9));
+      EXPECT_TRUE(near_mat(
+          jbl.matrix().cast<double>(),
+          numeric([&](const T3& d) { return (a * x.plus(Tangent<B, L>(d))).template minus<S>(ab).coords(); }), 1e-9));
       // The chain rule keeps the frames: d(ab)/d(x) · d(x)/d(φ) in the left form.
       Jacobian<B, B, L> jx, jphi;
       (void)x.plus(Tangent<B, L>(phi), jx, jphi);
@@ -212,12 +220,13 @@ TEST(TypedCalculus, WhatCannotThrowIsNoexceptAndWhatValidatesIsNot) {
   const FrameTransform<B, G> x;
   Jacobian<B, B> j;
   // Unchecked paths: noexcept for the built-in floating types.
-  static_assert(noexcept(q * q) && noexcept(q.conjugate()) && noexcept(canonical(q)) && noexcept(renormalized(q)));
-  static_assert(noexcept(transform(q, v)) && noexcept(matrix_from_quaternion(q)) && noexcept(rotation_vector_from_quaternion(q)));
-  static_assert(noexcept(so3::exp(v)) && noexcept(so3::log(q)) && noexcept(so3::right_jacobian(v)));
-  static_assert(noexcept(r * r) && noexcept(r.inverse()) && noexcept(r * v) && noexcept(r.plus(Tangent<B>(v))));
-  static_assert(noexcept(r.minus<G>(r)) && noexcept(r.plus(Tangent<B>(v), j, j)) && noexcept(r.matrix()));
-  static_assert(noexcept(x * x) && noexcept(x * Point<G>(v)) && noexcept(x.inverse()) && noexcept(angular_distance(r, r)));
+  static_assert(noexcept(q * q)&& noexcept(q.conjugate())&& noexcept(canonical(q))&& noexcept(renormalized(q)));
+  static_assert(
+      noexcept(transform(q, v))&& noexcept(matrix_from_quaternion(q))&& noexcept(rotation_vector_from_quaternion(q)));
+  static_assert(noexcept(so3::exp(v))&& noexcept(so3::log(q))&& noexcept(so3::right_jacobian(v)));
+  static_assert(noexcept(r * r)&& noexcept(r.inverse())&& noexcept(r * v)&& noexcept(r.plus(Tangent<B>(v))));
+  static_assert(noexcept(r.minus<G>(r))&& noexcept(r.plus(Tangent<B>(v), j, j))&& noexcept(r.matrix()));
+  static_assert(noexcept(x * x)&& noexcept(x * Point<G>(v))&& noexcept(x.inverse())&& noexcept(angular_distance(r, r)));
   static_assert(noexcept(FrameRotation<B, G>::try_from_quaternion(q)));
   // Validating paths may throw.
   static_assert(!noexcept(q.normalized()) && !noexcept(FrameRotation<B, G>::from_quaternion(q)));
@@ -239,8 +248,8 @@ TEST(TypedEstimation, SplineAgreesWithTheUntypedOneAndSaysItsFrames) {
   }
   const RotationSpline<B, G> spline(times, keys);
   for (double t : {0.0, 0.33, 1.4, 3.5}) {
-    EXPECT_TRUE(same_rotation(spline.rotation(t).quaternion(), FrameRotation<B, G>::exp(Tangent<B>(rate * t)).quaternion(),
-                              1e-15));
+    EXPECT_TRUE(same_rotation(spline.rotation(t).quaternion(),
+                              FrameRotation<B, G>::exp(Tangent<B>(rate * t)).quaternion(), 1e-15));
     const Tangent<B> w = spline.angular_velocity(t);
     EXPECT_TRUE(near_mat(w.coords(), rate, 1e-14)) << t;
     // About a fixed axis, the rate written in G is the same vector.
@@ -293,7 +302,8 @@ TEST(TypedEstimation, ErrorStateFilterInFrames) {
   struct Camera {};
   const V gyro(0.2, -0.1, 0.3);
   const double dt = 0.1;
-  const auto mount = FrameRotation<Camera, Body>::from_euler(V(0.1, 0.5, -0.3), EulerSequence::zyx(), EulerFrame::intrinsic);
+  const auto mount =
+      FrameRotation<Camera, Body>::from_euler(V(0.1, 0.5, -0.3), EulerSequence::zyx(), EulerFrame::intrinsic);
   const std::vector<Direction<World>> stars = {Direction<World>(0, 0, 1), Direction<World>(V(1, 1, 0).normalized())};
   auto truth = FrameRotation<Body, World>::from_axis_angle(V(0, 1, 0), 0.8);
   FrameRotation<Body, World> attitude = truth.plus(Tangent<Body>(0.12, -0.1, 0.12));  // 0.2 rad off
@@ -320,7 +330,7 @@ TEST(TypedEstimation, ErrorStateFilterInFrames) {
   }
   EXPECT_GT(start_error, 0.19);
   EXPECT_LT(attitude.minus<Body>(truth).norm(), 1e-12);  // about 100 times smaller each step
-  EXPECT_LT(P.trace(), 1e-7);  // and the filter knows it
+  EXPECT_LT(P.trace(), 1e-7);                            // and the filter knows it
 }
 
 // ---- batch arrays of typed values ----
@@ -369,8 +379,10 @@ TEST(TypedBatch, ArraysOfFrameValuesGoThroughTheKernels) {
 TEST(TypedFrameGraph, LookupByTagsGivesTheTransformOfThoseFrames) {
   FrameGraph graph;
   graph.add_root(G::name);
-  const auto G_from_B = FrameTransform<G, B>(FrameRotation<G, B>::from_axis_angle(V(0, 0, 1), pi / 2), Point<G>(1, 0, 0));
-  const auto B_from_S = FrameTransform<B, S>(FrameRotation<B, S>::from_axis_angle(V(0, 1, 0), pi / 2), Point<B>(0, 0, 2));
+  const auto G_from_B =
+      FrameTransform<G, B>(FrameRotation<G, B>::from_axis_angle(V(0, 0, 1), pi / 2), Point<G>(1, 0, 0));
+  const auto B_from_S =
+      FrameTransform<B, S>(FrameRotation<B, S>::from_axis_angle(V(0, 1, 0), pi / 2), Point<B>(0, 0, 2));
   graph.add_frame(G_from_B);
   graph.add_frame(B_from_S);
   const FrameTransform<G, S> G_from_S = graph.lookup<G, S>();

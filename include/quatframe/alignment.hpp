@@ -79,15 +79,16 @@ struct Alignment {
 /// Error(non_finite) for NaN/Inf, Error(bad_weight) for a negative weight, Error(zero_norm) when
 /// every weighted pair is zero.
 template <typename T>
-[[nodiscard]] Alignment<T> align_directions(const std::vector<Vector3<T>>& a_in_A, const std::vector<Vector3<T>>& b_in_B,
-                              const std::vector<T>& weights = {}) {
+[[nodiscard]] Alignment<T> align_directions(const std::vector<Vector3<T>>& a_in_A,
+                                            const std::vector<Vector3<T>>& b_in_B, const std::vector<T>& weights = {}) {
   using std::abs;
   using std::sqrt;
   const std::size_t n = a_in_A.size();
   if (n == 0) ::quatframe::detail::raise(ErrorCode::too_few, "no directions to align");
   if (b_in_B.size() != n || (!weights.empty() && weights.size() != n)) {
-    ::quatframe::detail::raise(ErrorCode::too_few, std::to_string(n) + " directions in A, " + std::to_string(b_in_B.size()) +
-                                        " in B and " + std::to_string(weights.size()) + " weights");
+    ::quatframe::detail::raise(ErrorCode::too_few, std::to_string(n) + " directions in A, " +
+                                                       std::to_string(b_in_B.size()) + " in B and " +
+                                                       std::to_string(weights.size()) + " weights");
   }
   Matrix3<T> attitude_profile = Matrix3<T>::Zero();  // B = Σ w b aᵀ
   T total = T(0);
@@ -97,7 +98,8 @@ template <typename T>
     detail::require_finite(("direction in A" + where).c_str(), a_in_A[i].x(), a_in_A[i].y(), a_in_A[i].z());
     detail::require_finite(("direction in B" + where).c_str(), b_in_B[i].x(), b_in_B[i].y(), b_in_B[i].z());
     if (!detail::is_finite(w) || w < T(0)) {
-      ::quatframe::detail::raise(ErrorCode::bad_weight, "weight" + where + " is " + detail::str(w) + ", not a finite number ≥ 0");
+      ::quatframe::detail::raise(ErrorCode::bad_weight,
+                                 "weight" + where + " is " + detail::str(w) + ", not a finite number ≥ 0");
     }
     attitude_profile += w * b_in_B[i] * a_in_A[i].transpose();
     total += w;
@@ -106,7 +108,8 @@ template <typename T>
 
   const Eigen::JacobiSVD<Matrix3<T>> svd(attitude_profile, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Vector3<T>& s = svd.singularValues();  // descending
-  if (!(s(0) > T(0))) ::quatframe::detail::raise(ErrorCode::zero_norm, "every weighted direction is zero: nothing to align");
+  if (!(s(0) > T(0)))
+    ::quatframe::detail::raise(ErrorCode::zero_norm, "every weighted direction is zero: nothing to align");
   Matrix3<T> u = svd.matrixU();
   const Matrix3<T>& v = svd.matrixV();
   const T d = (u.determinant() * v.determinant()) < T(0) ? T(-1) : T(1);

@@ -20,9 +20,8 @@ struct AxisAngle {
 /// Why axis is not a finite unit axis within tol (non_finite, zero_norm, not_unit), or nothing
 /// when it is: check_unit_axis's test, without throwing or building a message.
 template <typename T>
-[[nodiscard]] std::optional<ErrorCode> unit_axis_problem(const Vector3<T>& axis,
-                                                         const T& tol = default_tolerance<T>()) noexcept(
-    std::is_floating_point_v<T>) {
+[[nodiscard]] std::optional<ErrorCode> unit_axis_problem(
+    const Vector3<T>& axis, const T& tol = default_tolerance<T>()) noexcept(std::is_floating_point_v<T>) {
   using std::abs;
   if (!(detail::is_finite(axis.x()) && detail::is_finite(axis.y()) && detail::is_finite(axis.z()))) {
     return ErrorCode::non_finite;
@@ -40,8 +39,10 @@ void check_unit_axis(const Vector3<T>& axis, const T& tol = default_tolerance<T>
   const std::optional<ErrorCode> problem = unit_axis_problem(axis, tol);
   if (!problem) return;
   switch (*problem) {
-    case ErrorCode::non_finite: ::quatframe::detail::raise(*problem, "axis contains NaN or infinity");
-    case ErrorCode::zero_norm: ::quatframe::detail::raise(*problem, "axis is (0, 0, 0): a rotation needs a direction");
+    case ErrorCode::non_finite:
+      ::quatframe::detail::raise(*problem, "axis contains NaN or infinity");
+    case ErrorCode::zero_norm:
+      ::quatframe::detail::raise(*problem, "axis is (0, 0, 0): a rotation needs a direction");
     default:
       ::quatframe::detail::raise(*problem, "axis norm is " + detail::str(T(detail::safe_norm(axis))) +
                                                ", not 1 (tolerance " + detail::str(tol) + ")");
@@ -54,7 +55,7 @@ void check_unit_axis(const Vector3<T>& axis, const T& tol = default_tolerance<T>
 /// normalised axis.
 template <typename T>
 [[nodiscard]] Quaternion<T> quaternion_from_axis_angle(const Vector3<T>& axis, const T& angle,
-                                         const T& tol = default_tolerance<T>()) {
+                                                       const T& tol = default_tolerance<T>()) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -93,7 +94,8 @@ template <typename T>
   detail::require_finite("rotation vector", r.x(), r.y(), r.z());
   const T angle = detail::fast_norm(r);
   if (!detail::is_finite(angle)) {
-    ::quatframe::detail::raise(ErrorCode::non_finite, "rotation vector's norm (the angle) overflows: it is beyond the largest double");
+    ::quatframe::detail::raise(ErrorCode::non_finite,
+                               "rotation vector's norm (the angle) overflows: it is beyond the largest double");
   }
   if (angle > T(1)) {
     const T half = angle / T(2);
@@ -108,7 +110,8 @@ template <typename T>
 /// quaternion_from_rotation_vector, exact for tiny angles (atan2(s, w)/s keeps full relative
 /// precision as s → 0) and continuous up to π.
 template <typename T>
-[[nodiscard]] Vector3<T> rotation_vector_from_quaternion(const Quaternion<T>& q_in) noexcept(detail::nothrow_scalar<T>) {
+[[nodiscard]] Vector3<T> rotation_vector_from_quaternion(const Quaternion<T>& q_in) noexcept(
+    detail::nothrow_scalar<T>) {
   using std::atan2;
   using std::sqrt;
   const Quaternion<T> q = canonical(q_in);

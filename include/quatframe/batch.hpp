@@ -88,8 +88,8 @@ void transform_vectors(const T* q_wxyz, const T* in_xyz, T* out_xyz, std::size_t
 void euler_from_quaternions(const double* q_wxyz, double* angles, std::size_t n, EulerSequence sequence,
                             EulerFrame frame, bool* gimbal_lock = nullptr,
                             double lock_tolerance = gimbal_lock_tolerance<double>()) noexcept;
-void euler_from_quaternions(const float* q_wxyz, float* angles, std::size_t n, EulerSequence sequence,
-                            EulerFrame frame, bool* gimbal_lock = nullptr,
+void euler_from_quaternions(const float* q_wxyz, float* angles, std::size_t n, EulerSequence sequence, EulerFrame frame,
+                            bool* gimbal_lock = nullptr,
                             float lock_tolerance = gimbal_lock_tolerance<float>()) noexcept;
 template <typename T, detail::if_header_batch<T> = 0>
 void euler_from_quaternions(const T* q_wxyz, T* angles, std::size_t n, EulerSequence sequence, EulerFrame frame,
@@ -99,8 +99,8 @@ void euler_from_quaternions(const T* q_wxyz, T* angles, std::size_t n, EulerSequ
 }
 
 /// out[i] = a[i] ⊗ b[i] for n pairs of quaternions (4n each, scalar first): with a[i] = ^B_C q and
-/// b[i] = ^A_B q, out[i] = ^A_C q (the seed's order, right to left). `out` may be `a` or `b`. Not renormalised (a batch of products
-/// of unit quaternions is unit to a few ε; FrameRotation's product renormalises).
+/// b[i] = ^A_B q, out[i] = ^A_C q (the seed's order, right to left). `out` may be `a` or `b`. Not renormalised (a batch
+/// of products of unit quaternions is unit to a few ε; FrameRotation's product renormalises).
 void compose_rotations(const double* a_wxyz, const double* b_wxyz, double* out_wxyz, std::size_t n) noexcept;
 void compose_rotations(const float* a_wxyz, const float* b_wxyz, float* out_wxyz, std::size_t n) noexcept;
 template <typename T, detail::if_header_batch<T> = 0>
@@ -163,7 +163,7 @@ using non_deduced_t = typename non_deduced<T>::type;
 inline void require_same_size(Eigen::Index a, Eigen::Index b, const char* what) {
   if (a != b) {
     ::quatframe::detail::raise(ErrorCode::size_mismatch, std::string(what) + ": " + std::to_string(a) + " in, " +
-                                              std::to_string(b) + " out (they must be equal)");
+                                                             std::to_string(b) + " out (they must be equal)");
   }
 }
 }  // namespace detail
@@ -187,8 +187,8 @@ template <typename T>
 void transform_rows(const Quaternion<T>& q_A_B, const detail::non_deduced_t<Eigen::Ref<const MatrixX3<T>>>& in,
                     detail::non_deduced_t<Eigen::Ref<MatrixX3<T>>> out) {
   detail::require_same_size(in.rows(), out.rows(), "transform_rows: numbers of rows differ");
-  transform_vectors(q_A_B, in.col(0).data(), in.col(1).data(), in.col(2).data(), out.col(0).data(),
-                    out.col(1).data(), out.col(2).data(), static_cast<std::size_t>(in.rows()));
+  transform_vectors(q_A_B, in.col(0).data(), in.col(1).data(), in.col(2).data(), out.col(0).data(), out.col(1).data(),
+                    out.col(2).data(), static_cast<std::size_t>(in.rows()));
 }
 
 /// out.col(i) = q.col(i) ⊗ in.col(i) ⊗ q.col(i)*: one unit quaternion per vector (4 × N, w x y z;
@@ -201,7 +201,7 @@ void transform_columns(const Eigen::MatrixBase<DerivedQ>& quaternions,
                 "transform_columns: the quaternions are the columns of a 4 x N matrix (w x y z)");
   if (quaternions.rows() != 4) {
     ::quatframe::detail::raise(ErrorCode::size_mismatch, "transform_columns: quaternions need 4 rows (w x y z), got " +
-                                              std::to_string(quaternions.rows()));
+                                                             std::to_string(quaternions.rows()));
   }
   const Eigen::Ref<const Matrix4X<T>> q_wxyz(quaternions.derived());
   detail::require_same_size(q_wxyz.cols(), in.cols(), "transform_columns: quaternions and vectors differ in number");
@@ -233,9 +233,9 @@ T* coords_of(FrameVector<F, K, T>* v) noexcept {
 }
 template <typename T, typename To, typename From>
 const T* wxyz_of(const FrameRotation<To, From, T>* r) noexcept {
-  static_assert(sizeof(FrameRotation<To, From, T>) == 4 * sizeof(T) &&
-                    std::is_standard_layout_v<FrameRotation<To, From, T>>,
-                "quatframe: FrameRotation is expected to be four scalars (w x y z)");
+  static_assert(
+      sizeof(FrameRotation<To, From, T>) == 4 * sizeof(T) && std::is_standard_layout_v<FrameRotation<To, From, T>>,
+      "quatframe: FrameRotation is expected to be four scalars (w x y z)");
   return reinterpret_cast<const T*>(r);  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast): layout asserted
 }
 }  // namespace detail
@@ -273,8 +273,8 @@ void transform_vectors(const FrameTransform<To, From, T>& transform, const Frame
 /// out[i] = a[i] · b[i] for FrameRotation<C, B> and FrameRotation<B, A>: out[i] is
 /// FrameRotation<C, A>. Each product is unit to a few ε (one product, not renormalised).
 template <typename C, typename B, typename B2, typename A, typename C2, typename A2, typename T>
-void compose_rotations(const FrameRotation<C, B, T>* a, const FrameRotation<B2, A, T>* b,
-                       FrameRotation<C2, A2, T>* out, std::size_t n) noexcept {
+void compose_rotations(const FrameRotation<C, B, T>* a, const FrameRotation<B2, A, T>* b, FrameRotation<C2, A2, T>* out,
+                       std::size_t n) noexcept {
   static_assert(std::is_same_v<B, B2>,
                 "quatframe: frames do not chain: a[i] is FrameRotation<C, B> and b[i] FrameRotation<B, A>");
   static_assert(!std::is_same_v<B, B2> || (std::is_same_v<C, C2> && std::is_same_v<A, A2>),

@@ -2,7 +2,6 @@
 // a named function. quatframe's own is the frame rotation ^A_B q, scalar first, Hamilton product.
 #pragma once
 
-
 #include "axis_angle.hpp"
 #include "quaternion.hpp"
 

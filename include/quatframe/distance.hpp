@@ -22,7 +22,8 @@ template <typename T>
 
 /// True when a and b are the same rotation within `angle_tolerance` radians of geodesic angle.
 template <typename T>
-[[nodiscard]] bool is_approx_rotation(const Quaternion<T>& a, const Quaternion<T>& b, const T& angle_tolerance) noexcept(detail::nothrow_scalar<T>) {
+[[nodiscard]] bool is_approx_rotation(const Quaternion<T>& a, const Quaternion<T>& b,
+                                      const T& angle_tolerance) noexcept(detail::nothrow_scalar<T>) {
   return angular_distance(a, b) <= angle_tolerance;
 }
 

@@ -28,8 +28,8 @@ class EulerSequence {
   constexpr EulerSequence(int first, int second, int third) : axes_{first, second, third} {
     if (!valid(first, second, third)) {
       ::quatframe::detail::raise(ErrorCode::unknown_sequence,
-                  "Euler sequence must have three axes x, y, z with no two "
-                  "consecutive axes equal");
+                                 "Euler sequence must have three axes x, y, z with no two "
+                                 "consecutive axes equal");
     }
   }
   /// From a name such as "zyx" or "ZXZ" (case ignored), or ErrorCode::unknown_sequence.
@@ -117,8 +117,8 @@ namespace detail {
 /// arguments so that every index below is a constant: the arrays live in registers, with no
 /// stores and reloads through the stack (which cost float a store-forwarding stall per call).
 template <int A, int B, int C, typename T>
-[[nodiscard]] EIGEN_ALWAYS_INLINE Quaternion<T> quaternion_from_half_angles(const T& ca, const T& sa, const T& cb, const T& sb,
-                                                              const T& cc, const T& sc) {
+[[nodiscard]] EIGEN_ALWAYS_INLINE Quaternion<T> quaternion_from_half_angles(const T& ca, const T& sa, const T& cb,
+                                                                            const T& sb, const T& cc, const T& sc) {
   // p = (ca + sa·e_A) ⊗ (cb + sb·e_B), A ≠ B: e_A ⊗ e_B = ±e_k, + when B follows A in x y z.
   const T pw = ca * cb;
   T pv[3] = {T(0), T(0), T(0)};
@@ -138,7 +138,7 @@ template <int A, int B, int C, typename T>
 /// quaternion_from_euler without the finiteness check (the batch kernel's inner step).
 template <typename T>
 [[nodiscard]] EIGEN_ALWAYS_INLINE Quaternion<T> quaternion_from_euler_unchecked(const T* angles, EulerSequence sequence,
-                                                                   EulerFrame frame) {
+                                                                                EulerFrame frame) {
   // The active quaternion of ^B_A M is e₀ ⊗ e₁ ⊗ e₂ (intrinsic; extrinsic: e₂ ⊗ e₁ ⊗ e₀) with
   // eᵢ = (cos αᵢ/2, sin αᵢ/2 · axisᵢ); the frame rotation ^A_B q is its conjugate. Written out
   // for the sparse factors instead of two general products, one instance per axis triple (a
@@ -152,19 +152,31 @@ template <typename T>
   sin_cos(T(angles[last] / T(2)), sc, cc);
   switch (9 * a + 3 * b + c) {
     // Tait–Bryan
-    case 9 * 0 + 3 * 1 + 2: return quaternion_from_half_angles<0, 1, 2>(ca, sa, cb, sb, cc, sc);
-    case 9 * 0 + 3 * 2 + 1: return quaternion_from_half_angles<0, 2, 1>(ca, sa, cb, sb, cc, sc);
-    case 9 * 1 + 3 * 0 + 2: return quaternion_from_half_angles<1, 0, 2>(ca, sa, cb, sb, cc, sc);
-    case 9 * 1 + 3 * 2 + 0: return quaternion_from_half_angles<1, 2, 0>(ca, sa, cb, sb, cc, sc);
-    case 9 * 2 + 3 * 0 + 1: return quaternion_from_half_angles<2, 0, 1>(ca, sa, cb, sb, cc, sc);
-    case 9 * 2 + 3 * 1 + 0: return quaternion_from_half_angles<2, 1, 0>(ca, sa, cb, sb, cc, sc);
+    case 9 * 0 + 3 * 1 + 2:
+      return quaternion_from_half_angles<0, 1, 2>(ca, sa, cb, sb, cc, sc);
+    case 9 * 0 + 3 * 2 + 1:
+      return quaternion_from_half_angles<0, 2, 1>(ca, sa, cb, sb, cc, sc);
+    case 9 * 1 + 3 * 0 + 2:
+      return quaternion_from_half_angles<1, 0, 2>(ca, sa, cb, sb, cc, sc);
+    case 9 * 1 + 3 * 2 + 0:
+      return quaternion_from_half_angles<1, 2, 0>(ca, sa, cb, sb, cc, sc);
+    case 9 * 2 + 3 * 0 + 1:
+      return quaternion_from_half_angles<2, 0, 1>(ca, sa, cb, sb, cc, sc);
+    case 9 * 2 + 3 * 1 + 0:
+      return quaternion_from_half_angles<2, 1, 0>(ca, sa, cb, sb, cc, sc);
     // proper Euler
-    case 9 * 0 + 3 * 1 + 0: return quaternion_from_half_angles<0, 1, 0>(ca, sa, cb, sb, cc, sc);
-    case 9 * 0 + 3 * 2 + 0: return quaternion_from_half_angles<0, 2, 0>(ca, sa, cb, sb, cc, sc);
-    case 9 * 1 + 3 * 0 + 1: return quaternion_from_half_angles<1, 0, 1>(ca, sa, cb, sb, cc, sc);
-    case 9 * 1 + 3 * 2 + 1: return quaternion_from_half_angles<1, 2, 1>(ca, sa, cb, sb, cc, sc);
-    case 9 * 2 + 3 * 0 + 2: return quaternion_from_half_angles<2, 0, 2>(ca, sa, cb, sb, cc, sc);
-    default: return quaternion_from_half_angles<2, 1, 2>(ca, sa, cb, sb, cc, sc);  // zyz: EulerSequence holds no other
+    case 9 * 0 + 3 * 1 + 0:
+      return quaternion_from_half_angles<0, 1, 0>(ca, sa, cb, sb, cc, sc);
+    case 9 * 0 + 3 * 2 + 0:
+      return quaternion_from_half_angles<0, 2, 0>(ca, sa, cb, sb, cc, sc);
+    case 9 * 1 + 3 * 0 + 1:
+      return quaternion_from_half_angles<1, 0, 1>(ca, sa, cb, sb, cc, sc);
+    case 9 * 1 + 3 * 2 + 1:
+      return quaternion_from_half_angles<1, 2, 1>(ca, sa, cb, sb, cc, sc);
+    case 9 * 2 + 3 * 0 + 2:
+      return quaternion_from_half_angles<2, 0, 2>(ca, sa, cb, sb, cc, sc);
+    default:
+      return quaternion_from_half_angles<2, 1, 2>(ca, sa, cb, sb, cc, sc);  // zyz: EulerSequence holds no other
   }
 }
 }  // namespace detail
@@ -247,9 +259,9 @@ template <typename T>
 /// What euler_finish finds about the lock.
 template <typename T>
 struct LockReport {
-  bool lock;         ///< lock_distance ≤ the report tolerance
-  bool snapped;      ///< third angle set to 0 (see EulerAngles::third_zeroed)
-  T distance;        ///< the middle angle's distance from its singular value, radians
+  bool lock;     ///< lock_distance ≤ the report tolerance
+  bool snapped;  ///< third angle set to 0 (see EulerAngles::third_zeroed)
+  T distance;    ///< the middle angle's distance from its singular value, radians
 };
 
 /// The method's second half: the angles in the caller's order from the three atan2 values
@@ -257,8 +269,8 @@ struct LockReport {
 /// euler_half_angles). Returns what it found about the gimbal lock (`lock_tolerance` is the
 /// report tolerance, radians).
 template <typename T, typename Plan>
-[[nodiscard]] EIGEN_ALWAYS_INLINE LockReport<T> euler_finish(const Plan& plan, const T& ab, const T& cd, const T (&half)[3],
-                                               const T& lock_tolerance, T* angles) {
+[[nodiscard]] EIGEN_ALWAYS_INLINE LockReport<T> euler_finish(const Plan& plan, const T& ab, const T& cd,
+                                                             const T (&half)[3], const T& lock_tolerance, T* angles) {
   const T pi = constant<T>(3.141592653589793238462643383279502884L);
   // half[2] = atan2(cd, ab) ∈ [0, π/2] is half the (unshifted) middle angle; the locks are at 0 and π/2.
   const T twice = T(2) * half[2];
@@ -297,8 +309,8 @@ template <typename T, typename Plan>
 
 /// Both halves for one quaternion (w, x, y, z): the angles into `angles`, returns the lock report.
 template <typename T, typename Plan>
-[[nodiscard]] EIGEN_ALWAYS_INLINE LockReport<T> euler_one(const T& w, const T& x, const T& y, const T& z, const Plan& plan,
-                                   const T& lock_tolerance, T* angles) {
+[[nodiscard]] EIGEN_ALWAYS_INLINE LockReport<T> euler_one(const T& w, const T& x, const T& y, const T& z,
+                                                          const Plan& plan, const T& lock_tolerance, T* angles) {
   T ys[3], xs[3], half[3];
   euler_half_angles(w, x, y, z, plan, ys, xs);
   atan2_n<3>(ys, xs, half);
@@ -317,7 +329,7 @@ template <typename T, typename Plan>
 /// `lock_tolerance` (radians) decides EulerAngles::gimbal_lock; it changes no angle.
 template <typename T>
 [[nodiscard]] EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence sequence, EulerFrame frame,
-                                     const T& lock_tolerance = gimbal_lock_tolerance<T>()) {
+                                                   const T& lock_tolerance = gimbal_lock_tolerance<T>()) {
   Vector3<T> out;
   const detail::LockReport<T> r = detail::euler_one(q_A_B.w(), q_A_B.x(), q_A_B.y(), q_A_B.z(),
                                                     detail::EulerPlan(sequence, frame), lock_tolerance, out.data());
@@ -332,8 +344,8 @@ namespace detail {
 /// lock those entries are small and keep their relative precision, so the angles keep the
 /// precision the matrix holds; the sums of entries a quaternion is made of do not.
 template <typename T>
-[[nodiscard]] LockReport<T> euler_from_matrix_entries(const Matrix3<T>& m, const EulerPlan& plan, const T& lock_tolerance,
-                                        T* angles) {
+[[nodiscard]] LockReport<T> euler_from_matrix_entries(const Matrix3<T>& m, const EulerPlan& plan,
+                                                      const T& lock_tolerance, T* angles) {
   using std::abs;
   using std::atan2;
   using std::sqrt;
@@ -402,8 +414,8 @@ template <typename T>
 /// third angle zeroed at the lock itself: as euler_from_quaternion.
 template <typename T>
 [[nodiscard]] EulerAngles<T> euler_from_matrix(const Matrix3<T>& m, EulerSequence sequence, EulerFrame frame,
-                                 const T& tol = default_tolerance<T>(),
-                                 const T& lock_tolerance = gimbal_lock_tolerance<T>()) {
+                                               const T& tol = default_tolerance<T>(),
+                                               const T& lock_tolerance = gimbal_lock_tolerance<T>()) {
   check_rotation_matrix(m, tol);
   Vector3<T> out;
   const detail::LockReport<T> r =

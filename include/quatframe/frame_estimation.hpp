@@ -127,8 +127,8 @@ struct FrameGeodesicMean {
 /// The geodesic (Karcher) mean of rotations of the same frames. Throws as the untyped form.
 template <typename To, typename From, typename T>
 [[nodiscard]] FrameGeodesicMean<To, From, T> geodesic_mean(const std::vector<FrameRotation<To, From, T>>& rs,
-                                                           const std::vector<T>& weights = {},
-                                                           int max_iterations = 100, T step_tolerance = T(-1)) {
+                                                           const std::vector<T>& weights = {}, int max_iterations = 100,
+                                                           T step_tolerance = T(-1)) {
   const GeodesicMean<T> g = geodesic_mean(detail::quaternions_of(rs), weights, max_iterations, step_tolerance);
   return {FrameRotation<To, From, T>::from_unit_quaternion_unchecked(g.mean), g.iterations, g.last_step, g.converged};
 }

@@ -108,7 +108,8 @@ class BasicFrameGraph {
   void add_sample(const std::string& name, const T& time, const Transform& parent_from_frame,
                   const T& tol = default_tolerance<T>()) {
     Node& n = node(name);
-    if (!n.moving) ::quatframe::detail::raise(ErrorCode::needs_time, "frame '" + name + "' is static: it takes no samples");
+    if (!n.moving)
+      ::quatframe::detail::raise(ErrorCode::needs_time, "frame '" + name + "' is static: it takes no samples");
     detail::require_finite("sample time", time);
     const Transform t = checked(parent_from_frame, tol);
     auto it = std::lower_bound(n.samples.begin(), n.samples.end(), time,
@@ -132,7 +133,8 @@ class BasicFrameGraph {
   /// The time range [first, last] of a moving frame's samples. Throws Error(out_of_range) when empty.
   [[nodiscard]] std::pair<T, T> time_range(const std::string& name) const {
     const Node& n = node(name);
-    if (n.samples.empty()) ::quatframe::detail::raise(ErrorCode::out_of_range, "moving frame '" + name + "' has no samples");
+    if (n.samples.empty())
+      ::quatframe::detail::raise(ErrorCode::out_of_range, "moving frame '" + name + "' has no samples");
     return {n.samples.front().time, n.samples.back().time};
   }
 
@@ -177,11 +179,13 @@ class BasicFrameGraph {
   /// FrameTransform<To, From>: carries From coordinates into To. Throws as lookup(target, source).
   template <typename To, typename From>
   [[nodiscard]] FrameTransform<To, From, T> lookup() const {
-    return FrameTransform<To, From, T>::from_rigid_transform(lookup(detail::frame_name<To>(), detail::frame_name<From>()));
+    return FrameTransform<To, From, T>::from_rigid_transform(
+        lookup(detail::frame_name<To>(), detail::frame_name<From>()));
   }
   /// The same at `time`. Throws as lookup(target, source, time, extrapolation).
   template <typename To, typename From>
-  [[nodiscard]] FrameTransform<To, From, T> lookup(const T& time, Extrapolation extrapolation = Extrapolation::refuse) const {
+  [[nodiscard]] FrameTransform<To, From, T> lookup(const T& time,
+                                                   Extrapolation extrapolation = Extrapolation::refuse) const {
     return FrameTransform<To, From, T>::from_rigid_transform(
         lookup(detail::frame_name<To>(), detail::frame_name<From>(), time, extrapolation));
   }
@@ -189,7 +193,7 @@ class BasicFrameGraph {
   /// The same at `time`, interpolating moving frames (slerp for rotation, linear for origin)
   /// and refusing times outside their data unless `extrapolation` allows it.
   [[nodiscard]] Transform lookup(const std::string& target, const std::string& source, const T& time,
-                   Extrapolation extrapolation = Extrapolation::refuse) const {
+                                 Extrapolation extrapolation = Extrapolation::refuse) const {
     detail::require_finite("lookup time", time);
     return lookup_impl(target, source, &time, extrapolation);
   }
@@ -222,13 +226,15 @@ class BasicFrameGraph {
     check_new_name(name);
     if (name == parent) ::quatframe::detail::raise(ErrorCode::cycle, "frame '" + name + "' cannot be its own parent");
     if (!contains(parent)) {
-      ::quatframe::detail::raise(ErrorCode::unknown_frame, "parent '" + parent + "' of frame '" + name + "' is not defined");
+      ::quatframe::detail::raise(ErrorCode::unknown_frame,
+                                 "parent '" + parent + "' of frame '" + name + "' is not defined");
     }
   }
 
   [[nodiscard]] const Node& node(const std::string& name) const {
     const auto it = nodes_.find(name);
-    if (it == nodes_.end()) ::quatframe::detail::raise(ErrorCode::unknown_frame, "unknown frame '" + name + "'" + known_names());
+    if (it == nodes_.end())
+      ::quatframe::detail::raise(ErrorCode::unknown_frame, "unknown frame '" + name + "'" + known_names());
     return it->second;
   }
   Node& node(const std::string& name) {
@@ -250,18 +256,21 @@ class BasicFrameGraph {
   }
 
   /// parent_from_frame of one edge, at a time if it moves.
-  [[nodiscard]] Transform edge(const std::string& name, const Node& n, const T* time, Extrapolation extrapolation) const {
+  [[nodiscard]] Transform edge(const std::string& name, const Node& n, const T* time,
+                               Extrapolation extrapolation) const {
     if (!n.moving) return n.fixed;
     if (time == nullptr) {
       ::quatframe::detail::raise(ErrorCode::needs_time, "frame '" + name + "' moves: the lookup needs a time");
     }
-    if (n.samples.empty()) ::quatframe::detail::raise(ErrorCode::out_of_range, "moving frame '" + name + "' has no samples");
+    if (n.samples.empty())
+      ::quatframe::detail::raise(ErrorCode::out_of_range, "moving frame '" + name + "' has no samples");
     const T t = *time;
     const T first = n.samples.front().time, last = n.samples.back().time;
     const bool outside = t < first || t > last;
     if (outside && extrapolation == Extrapolation::refuse) {
-      ::quatframe::detail::raise(ErrorCode::out_of_range, "time " + detail::str(t) + " is outside the data of frame '" + name +
-                                               "': [" + detail::str(first) + ", " + detail::str(last) + "]");
+      ::quatframe::detail::raise(ErrorCode::out_of_range, "time " + detail::str(t) + " is outside the data of frame '" +
+                                                              name + "': [" + detail::str(first) + ", " +
+                                                              detail::str(last) + "]");
     }
     if (n.samples.size() == 1) return n.samples.front().pose;
     // The bracketing pair, or the nearest pair when extrapolating.
@@ -278,7 +287,8 @@ class BasicFrameGraph {
   }
 
   /// ancestor_from_frame along the chain from `name` up to (not including) `ancestor`.
-  [[nodiscard]] Transform up_to(const std::string& name, const std::string& ancestor, const T* time, Extrapolation ex) const {
+  [[nodiscard]] Transform up_to(const std::string& name, const std::string& ancestor, const T* time,
+                                Extrapolation ex) const {
     Transform acc = Transform::identity();
     std::string cur = name;
     while (cur != ancestor) {
@@ -289,7 +299,8 @@ class BasicFrameGraph {
     return acc;
   }
 
-  [[nodiscard]] Transform lookup_impl(const std::string& target, const std::string& source, const T* time, Extrapolation ex) const {
+  [[nodiscard]] Transform lookup_impl(const std::string& target, const std::string& source, const T* time,
+                                      Extrapolation ex) const {
     // Lowest common ancestor: walk the deeper one up until the two meet.
     std::string a = source, b = target;
     while (node(a).depth > node(b).depth) a = node(a).parent;
@@ -299,8 +310,8 @@ class BasicFrameGraph {
       const std::string& pb = node(b).parent;
       if (pa.empty() || pb.empty()) {
         ::quatframe::detail::raise(ErrorCode::disconnected, "frames '" + source + "' and '" + target +
-                                                 "' are in separate trees (roots '" + root_of(source) + "' and '" +
-                                                 root_of(target) + "')");
+                                                                "' are in separate trees (roots '" + root_of(source) +
+                                                                "' and '" + root_of(target) + "')");
       }
       a = pa;
       b = pb;

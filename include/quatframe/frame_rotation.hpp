@@ -74,7 +74,8 @@ class FrameRotation {
 
   /// From ^From_To q (scalar first). Throws per check_unit_quaternion (NaN/Inf, zero, norm
   /// off 1 by more than tol), then normalises.
-  [[nodiscard]] static FrameRotation from_quaternion(const Quaternion<T>& q_From_To, const T& tol = default_tolerance<T>()) {
+  [[nodiscard]] static FrameRotation from_quaternion(const Quaternion<T>& q_From_To,
+                                                     const T& tol = default_tolerance<T>()) {
     check_unit_quaternion(q_From_To, tol);
     return FrameRotation(q_From_To.normalized());
   }
@@ -85,7 +86,7 @@ class FrameRotation {
   /// To is From turned by `angle` (radians) about the unit `axis_in_From`: the seed's ①.
   /// Throws per check_unit_axis, or for a NaN/Inf angle.
   [[nodiscard]] static FrameRotation from_axis_angle(const Vector3<T>& axis_in_From, const T& angle,
-                                       const T& tol = default_tolerance<T>()) {
+                                                     const T& tol = default_tolerance<T>()) {
     return FrameRotation(quaternion_from_axis_angle(axis_in_From, angle, tol));
   }
   /// To is From turned by ‖r‖ radians about r/‖r‖, r given in From. Throws for NaN/Inf.
@@ -99,7 +100,9 @@ class FrameRotation {
   }
 
   /// To is From turned about n by θ, from modified Rodrigues parameters tan(θ/4)·n (n in From).
-  [[nodiscard]] static FrameRotation from_mrp(const Vector3<T>& p_in_From) { return FrameRotation(quaternion_from_mrp(p_in_From)); }
+  [[nodiscard]] static FrameRotation from_mrp(const Vector3<T>& p_in_From) {
+    return FrameRotation(quaternion_from_mrp(p_in_From));
+  }
   /// To is From turned about n by θ, from the Gibbs vector tan(θ/2)·n (n in From).
   [[nodiscard]] static FrameRotation from_gibbs(const Vector3<T>& g_in_From) {
     return FrameRotation(quaternion_from_gibbs(g_in_From));
@@ -120,15 +123,14 @@ class FrameRotation {
     const T n = sqrt(q_From_To.squared_norm());
     return FrameRotation(Quaternion<T>(q_From_To.w() / n, q_From_To.x() / n, q_From_To.y() / n, q_From_To.z() / n));
   }
-  [[nodiscard]] static Result<FrameRotation> try_from_matrix(const Matrix3<T>& M_From_To,
-                                                             const T& tol = default_tolerance<T>()) noexcept(
-      std::is_floating_point_v<T>) {
+  [[nodiscard]] static Result<FrameRotation> try_from_matrix(
+      const Matrix3<T>& M_From_To, const T& tol = default_tolerance<T>()) noexcept(std::is_floating_point_v<T>) {
     if (const auto problem = rotation_matrix_problem(M_From_To, tol)) return *problem;
     return FrameRotation(detail::quaternion_from_valid_matrix(M_From_To));
   }
-  [[nodiscard]] static Result<FrameRotation> try_from_axis_angle(const Vector3<T>& axis_in_From, const T& angle,
-                                                                 const T& tol = default_tolerance<T>()) noexcept(
-      std::is_floating_point_v<T>) {
+  [[nodiscard]] static Result<FrameRotation> try_from_axis_angle(
+      const Vector3<T>& axis_in_From, const T& angle,
+      const T& tol = default_tolerance<T>()) noexcept(std::is_floating_point_v<T>) {
     if (const auto problem = unit_axis_problem(axis_in_From, tol)) return *problem;
     if (!detail::is_finite(angle)) return ErrorCode::non_finite;
     return FrameRotation(quaternion_from_axis_angle(axis_in_From, angle, tol));  // valid: does not throw
@@ -172,9 +174,13 @@ class FrameRotation {
     return euler_from_quaternion(q_, sequence, frame);
   }
   /// The axis (in From) and angle in [0, π] that turn From into To.
-  [[nodiscard]] AxisAngle<T> to_axis_angle() const noexcept(detail::nothrow_scalar<T>) { return axis_angle_from_quaternion(q_); }
+  [[nodiscard]] AxisAngle<T> to_axis_angle() const noexcept(detail::nothrow_scalar<T>) {
+    return axis_angle_from_quaternion(q_);
+  }
   /// The rotation vector (in From), norm in [0, π], that turns From into To.
-  [[nodiscard]] Vector3<T> to_rotation_vector() const noexcept(detail::nothrow_scalar<T>) { return rotation_vector_from_quaternion(q_); }
+  [[nodiscard]] Vector3<T> to_rotation_vector() const noexcept(detail::nothrow_scalar<T>) {
+    return rotation_vector_from_quaternion(q_);
+  }
 
   /// Modified Rodrigues parameters tan(θ/4)·n, ‖·‖ ≤ 1.
   [[nodiscard]] Vector3<T> to_mrp() const noexcept(detail::nothrow_scalar<T>) { return mrp_from_quaternion(q_); }
@@ -191,7 +197,8 @@ class FrameRotation {
   /// the class invariant through any number of compositions (a million in float: unit to a few
   /// ε; without it 1000 products of a 0.1 rad float rotation drift 9e-6 off).
   template <typename RhsTo, typename RhsFrom>
-  [[nodiscard]] FrameRotation<To, RhsFrom, T> operator*(const FrameRotation<RhsTo, RhsFrom, T>& rhs) const noexcept(detail::nothrow_scalar<T>) {
+  [[nodiscard]] FrameRotation<To, RhsFrom, T> operator*(const FrameRotation<RhsTo, RhsFrom, T>& rhs) const
+      noexcept(detail::nothrow_scalar<T>) {
     static_assert(std::is_same_v<From, RhsTo>,
                   "quatframe: frames do not chain: in FrameRotation<C, B> * FrameRotation<B, A> the left "
                   "side's From frame must be the right side's To frame");
@@ -200,7 +207,8 @@ class FrameRotation {
 
   /// ^To v from ^From v: carries a vector's coordinates from From to To.
   template <typename Derived>
-  [[nodiscard]] Vector3<T> operator*(const Eigen::MatrixBase<Derived>& v_in_From) const noexcept(detail::nothrow_scalar<T>) {
+  [[nodiscard]] Vector3<T> operator*(const Eigen::MatrixBase<Derived>& v_in_From) const
+      noexcept(detail::nothrow_scalar<T>) {
     static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 1,
                   "quatframe: a FrameRotation carries 3-vectors: this vector is not 3 x 1 (take .head<3>() of a "
                   "homogeneous one, or use a FrameTransform)");
@@ -289,7 +297,8 @@ class FrameRotation {
   /// the same form, its tangent in G (right form: From → the inverse's From, which is To; left:
   /// To → From).
   template <typename G, typename F>
-  [[nodiscard]] FrameRotation<From, To, T> inverse(Jacobian<G, F, T>& J_out_self) const noexcept(detail::nothrow_scalar<T>) {
+  [[nodiscard]] FrameRotation<From, To, T> inverse(Jacobian<G, F, T>& J_out_self) const
+      noexcept(detail::nothrow_scalar<T>) {
     constexpr so3::Perturbation form = detail::tangent_form<To, From, F>();
     static_assert(std::is_same_v<G, std::conditional_t<std::is_same_v<F, To>, From, To>>,
                   "quatframe: the inverse's tangent is written in the other frame: Jacobian<To, From> for the "
@@ -299,7 +308,8 @@ class FrameRotation {
 
   /// For code that already holds a unit ^From_To q (a hot path): no check at all. A non-unit
   /// q breaks the class invariant and every result after it.
-  [[nodiscard]] static FrameRotation from_unit_quaternion_unchecked(const Quaternion<T>& q_From_To) noexcept(detail::nothrow_scalar<T>) {
+  [[nodiscard]] static FrameRotation from_unit_quaternion_unchecked(const Quaternion<T>& q_From_To) noexcept(
+      detail::nothrow_scalar<T>) {
     return FrameRotation(q_From_To);
   }
 
@@ -310,13 +320,15 @@ class FrameRotation {
 
 /// The geodesic angle in [0, π] between two rotations of the same frames.
 template <typename To, typename From, typename T>
-[[nodiscard]] T angular_distance(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b) noexcept(detail::nothrow_scalar<T>) {
+[[nodiscard]] T angular_distance(const FrameRotation<To, From, T>& a,
+                                 const FrameRotation<To, From, T>& b) noexcept(detail::nothrow_scalar<T>) {
   return angular_distance(a.quaternion(), b.quaternion());
 }
 
 /// True when a and b are the same rotation within `angle_tolerance` radians (geodesic angle).
 template <typename To, typename From, typename T>
-[[nodiscard]] bool is_approx(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b, const T& angle_tolerance) noexcept(detail::nothrow_scalar<T>) {
+[[nodiscard]] bool is_approx(const FrameRotation<To, From, T>& a, const FrameRotation<To, From, T>& b,
+                             const T& angle_tolerance) noexcept(detail::nothrow_scalar<T>) {
   return angular_distance(a, b) <= angle_tolerance;
 }
 
@@ -325,7 +337,8 @@ template <typename To, typename From, typename T>
 /// Jacobian<A, A>; left (tangents in the To frames) Jacobian<C, C> and Jacobian<C, B>.
 template <typename C, typename B, typename A, typename T, typename FOa, typename FA, typename FOb, typename FB>
 [[nodiscard]] FrameRotation<C, A, T> compose(const FrameRotation<C, B, T>& a, const FrameRotation<B, A, T>& b,
-                                             Jacobian<FOa, FA, T>& J_out_a, Jacobian<FOb, FB, T>& J_out_b) noexcept(detail::nothrow_scalar<T>) {
+                                             Jacobian<FOa, FA, T>& J_out_a,
+                                             Jacobian<FOb, FB, T>& J_out_b) noexcept(detail::nothrow_scalar<T>) {
   constexpr bool right =
       std::is_same_v<FOa, A> && std::is_same_v<FOb, A> && std::is_same_v<FA, B> && std::is_same_v<FB, A>;
   constexpr bool left =

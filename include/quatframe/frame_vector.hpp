@@ -104,26 +104,28 @@ constexpr void require_same_frame() {
 
 /// point − point: the direction from b to a. direction − direction: their difference.
 template <typename FA, typename FB, typename K, typename T>
-[[nodiscard]] FrameVector<FA, direction_kind, T> operator-(const FrameVector<FA, K, T>& a, const FrameVector<FB, K, T>& b) {
+[[nodiscard]] FrameVector<FA, direction_kind, T> operator-(const FrameVector<FA, K, T>& a,
+                                                           const FrameVector<FB, K, T>& b) {
   detail::require_same_frame<FA, FB>();
   return FrameVector<FA, direction_kind, T>(a.coords() - b.coords());
 }
 /// point ± direction: a point; direction + direction: a direction. Two points do not add.
 template <typename FA, typename FB, typename K, typename T>
-[[nodiscard]] FrameVector<FA, K, T> operator+(const FrameVector<FA, K, T>& a, const FrameVector<FB, direction_kind, T>& d) {
+[[nodiscard]] FrameVector<FA, K, T> operator+(const FrameVector<FA, K, T>& a,
+                                              const FrameVector<FB, direction_kind, T>& d) {
   detail::require_same_frame<FA, FB>();
   return FrameVector<FA, K, T>(a.coords() + d.coords());
 }
 template <typename FA, typename FB, typename T>
 [[nodiscard]] FrameVector<FA, point_kind, T> operator-(const FrameVector<FA, point_kind, T>& p,
-                                         const FrameVector<FB, direction_kind, T>& d) {
+                                                       const FrameVector<FB, direction_kind, T>& d) {
   detail::require_same_frame<FA, FB>();
   return FrameVector<FA, point_kind, T>(p.coords() - d.coords());
 }
 /// direction + point: a point.
 template <typename FA, typename FB, typename T>
 [[nodiscard]] FrameVector<FB, point_kind, T> operator+(const FrameVector<FA, direction_kind, T>& d,
-                                         const FrameVector<FB, point_kind, T>& p) {
+                                                       const FrameVector<FB, point_kind, T>& p) {
   return p + d;
 }
 template <typename FA, typename FB, typename T>
@@ -166,7 +168,8 @@ template <typename FA, typename FB, typename KA, typename KB, typename T>
 }
 /// The cross product of two directions of the same (right-handed) frame.
 template <typename FA, typename FB, typename KA, typename KB, typename T>
-[[nodiscard]] FrameVector<FA, direction_kind, T> cross(const FrameVector<FA, KA, T>& a, const FrameVector<FB, KB, T>& b) {
+[[nodiscard]] FrameVector<FA, direction_kind, T> cross(const FrameVector<FA, KA, T>& a,
+                                                       const FrameVector<FB, KB, T>& b) {
   static_assert(std::is_same_v<KA, direction_kind> && std::is_same_v<KB, direction_kind>,
                 "quatframe: cross takes two directions; for a point take the direction from an origin first");
   detail::require_same_frame<FA, FB>();

@@ -29,8 +29,8 @@ template <typename T>
   const T s2 = (b + a).squaredNorm();
   if (d2 == T(0) && difference.isZero(T(0))) return q0;
   // ‖b − a‖ plainly, unless its square underflowed (components below ~1e-154).
-  const T dn = d2 > (std::numeric_limits<T>::min)() / Eigen::NumTraits<T>::epsilon() ? sqrt(d2)
-                                                                                       : detail::safe_norm(difference);
+  const T dn =
+      d2 > (std::numeric_limits<T>::min)() / Eigen::NumTraits<T>::epsilon() ? sqrt(d2) : detail::safe_norm(difference);
   const T sn = sqrt(s2);
   const T theta = T(2) * atan2(dn, sn);  // θ/2 ∈ [0, π/4]: sn ≥ dn after the sign flip
   // sin θ = 2 sin(θ/2) cos(θ/2) = 2·dn·sn / (dn² + sn²).

@@ -43,9 +43,8 @@ template <typename T>
 /// reflection for det m ≤ 0), or nothing when it is: check_rotation_matrix's test, without
 /// throwing or building a message.
 template <typename T>
-[[nodiscard]] std::optional<ErrorCode> rotation_matrix_problem(const Matrix3<T>& m,
-                                                               const T& tol = default_tolerance<T>()) noexcept(
-    std::is_floating_point_v<T>) {
+[[nodiscard]] std::optional<ErrorCode> rotation_matrix_problem(
+    const Matrix3<T>& m, const T& tol = default_tolerance<T>()) noexcept(std::is_floating_point_v<T>) {
   for (int row = 0; row < 3; ++row) {
     for (int col = 0; col < 3; ++col) {
       if (!detail::is_finite(m(row, col))) return ErrorCode::non_finite;
@@ -77,9 +76,9 @@ void check_rotation_matrix(const Matrix3<T>& m, const T& tol = default_tolerance
   }
   if (*problem == ErrorCode::not_orthonormal) {
     const T deviation = (m.transpose() * m - Matrix3<T>::Identity()).cwiseAbs().maxCoeff();
-    ::quatframe::detail::raise(ErrorCode::not_orthonormal, "matrix is not orthonormal: max|MᵀM − I| = " +
-                                                               detail::str(deviation) + " (tolerance " +
-                                                               detail::str(tol) + ")");
+    ::quatframe::detail::raise(ErrorCode::not_orthonormal,
+                               "matrix is not orthonormal: max|MᵀM − I| = " + detail::str(deviation) + " (tolerance " +
+                                   detail::str(tol) + ")");
   }
   ::quatframe::detail::raise(ErrorCode::reflection, "matrix has determinant " + detail::str(T(m.determinant())) +
                                                         ": a reflection, not a rotation");

@@ -33,9 +33,13 @@ class Quaternion {
 
   [[nodiscard]] static Quaternion identity() noexcept(detail::nothrow_scalar<T>) { return Quaternion(); }
   /// The pure quaternion (0, v) that stands for a 3-vector in q ⊗ (0, v) ⊗ q*.
-  [[nodiscard]] static Quaternion pure(const Vector3<T>& v) noexcept(detail::nothrow_scalar<T>) { return Quaternion(T(0), v); }
+  [[nodiscard]] static Quaternion pure(const Vector3<T>& v) noexcept(detail::nothrow_scalar<T>) {
+    return Quaternion(T(0), v);
+  }
   /// From the four coefficients in the order (w, x, y, z).
-  [[nodiscard]] static Quaternion from_wxyz(const Vector4<T>& wxyz) noexcept(detail::nothrow_scalar<T>) { return Quaternion(wxyz(0), wxyz(1), wxyz(2), wxyz(3)); }
+  [[nodiscard]] static Quaternion from_wxyz(const Vector4<T>& wxyz) noexcept(detail::nothrow_scalar<T>) {
+    return Quaternion(wxyz(0), wxyz(1), wxyz(2), wxyz(3));
+  }
 
   [[nodiscard]] const T& w() const noexcept(detail::nothrow_scalar<T>) { return w_; }
   [[nodiscard]] const T& x() const noexcept(detail::nothrow_scalar<T>) { return x_; }
@@ -51,14 +55,18 @@ class Quaternion {
   /// The four coefficients in the order (w, x, y, z).
   [[nodiscard]] Vector4<T> wxyz() const noexcept(detail::nothrow_scalar<T>) { return Vector4<T>(w_, x_, y_, z_); }
 
-  [[nodiscard]] T squared_norm() const noexcept(detail::nothrow_scalar<T>) { return w_ * w_ + x_ * x_ + y_ * y_ + z_ * z_; }
+  [[nodiscard]] T squared_norm() const noexcept(detail::nothrow_scalar<T>) {
+    return w_ * w_ + x_ * x_ + y_ * y_ + z_ * z_;
+  }
   [[nodiscard]] T norm() const noexcept(detail::nothrow_scalar<T>) {
     using std::sqrt;
     return sqrt(squared_norm());
   }
 
   /// q* = (w, −x, −y, −z).
-  [[nodiscard]] Quaternion conjugate() const noexcept(detail::nothrow_scalar<T>) { return Quaternion(w_, -x_, -y_, -z_); }
+  [[nodiscard]] Quaternion conjugate() const noexcept(detail::nothrow_scalar<T>) {
+    return Quaternion(w_, -x_, -y_, -z_);
+  }
 
   /// q⁻¹ = q* / ‖q‖². Throws Error(zero_norm) for a zero quaternion, Error(non_finite) for NaN/Inf.
   [[nodiscard]] Quaternion inverse() const {
@@ -95,7 +103,8 @@ class Quaternion {
     detail::require_finite(what, w_, x_, y_, z_);
     T n2 = squared_norm();  // not const: returned by move (an AutoDiff or Jet scalar is not trivial)
     if (!(n2 > T(0))) {
-      ::quatframe::detail::raise(ErrorCode::zero_norm, std::string(what) + " is zero: it has no inverse and no direction");
+      ::quatframe::detail::raise(ErrorCode::zero_norm,
+                                 std::string(what) + " is zero: it has no inverse and no direction");
     }
     return n2;
   }
@@ -107,7 +116,8 @@ class Quaternion {
 /// [a1b1 − a2b2 − a3b3 − a4b4, a1b2 + a2b1 + a3b4 − a4b3, a1b3 − a2b4 + a3b1 + a4b2,
 ///  a1b4 + a2b3 − a3b2 + a4b1]. Not commutative; i·j = k.
 template <typename T>
-[[nodiscard]] Quaternion<T> operator*(const Quaternion<T>& a, const Quaternion<T>& b) noexcept(detail::nothrow_scalar<T>) {
+[[nodiscard]] Quaternion<T> operator*(const Quaternion<T>& a,
+                                      const Quaternion<T>& b) noexcept(detail::nothrow_scalar<T>) {
   return Quaternion<T>(a.w() * b.w() - a.x() * b.x() - a.y() * b.y() - a.z() * b.z(),
                        a.w() * b.x() + a.x() * b.w() + a.y() * b.z() - a.z() * b.y(),
                        a.w() * b.y() - a.x() * b.z() + a.y() * b.w() + a.z() * b.x(),

@@ -48,8 +48,9 @@ template <typename T>
   }
   Vector3<T> g = (T(-1) / q.w()) * q.vec();
   if (!(detail::is_finite(g.x()) && detail::is_finite(g.y()) && detail::is_finite(g.z()))) {
-    ::quatframe::detail::raise(ErrorCode::singular, "Gibbs vector is infinite for a 180° turn (w = " + detail::str(q.w()) +
-                                         " is too close to 0 for it to be a double)");
+    ::quatframe::detail::raise(ErrorCode::singular,
+                               "Gibbs vector is infinite for a 180° turn (w = " + detail::str(q.w()) +
+                                   " is too close to 0 for it to be a double)");
   }
   return g;
 }

@@ -81,45 +81,45 @@ constexpr long double series_limit = 9.0L;
 // fractions, see docs/calculus.md).
 // (1 − cos θ)/θ² = Σ (−1)^k x^k / (2k+2)!
 constexpr long double one_minus_cos_c[] = {
-    5.000000000000000000000e-1L,  -4.166666666666666666667e-2L, 1.388888888888888888889e-3L,
-    -2.480158730158730158730e-5L, 2.755731922398589065256e-7L,  -2.087675698786809897921e-9L,
-    1.147074559772972471385e-11L, -4.779477332387385297438e-14L, 1.561920696858622646222e-16L,
-    -4.110317623312164858478e-19L, 8.896791392450573286749e-22L, -1.611737571096118349049e-24L,
-    2.479596263224797460075e-27L, -3.279889237069837910152e-30L};
+    5.000000000000000000000e-1L,   -4.166666666666666666667e-2L,  1.388888888888888888889e-3L,
+    -2.480158730158730158730e-5L,  2.755731922398589065256e-7L,   -2.087675698786809897921e-9L,
+    1.147074559772972471385e-11L,  -4.779477332387385297438e-14L, 1.561920696858622646222e-16L,
+    -4.110317623312164858478e-19L, 8.896791392450573286749e-22L,  -1.611737571096118349049e-24L,
+    2.479596263224797460075e-27L,  -3.279889237069837910152e-30L};
 // (θ − sin θ)/θ³ = Σ (−1)^k x^k / (2k+3)!
 constexpr long double theta_minus_sin_c[] = {
-    1.666666666666666666667e-1L,  -8.333333333333333333333e-3L, 1.984126984126984126984e-4L,
-    -2.755731922398589065256e-6L, 2.505210838544171877505e-8L,  -1.605904383682161459939e-10L,
-    7.647163731819816475901e-13L, -2.811457254345520763199e-15L, 8.220635246624329716956e-18L,
-    -1.957294106339126123085e-20L, 3.868170170630684037717e-23L, -6.446950284384473396195e-26L,
-    9.183689863795546148426e-29L, -1.130996288644771693156e-31L};
+    1.666666666666666666667e-1L,   -8.333333333333333333333e-3L,  1.984126984126984126984e-4L,
+    -2.755731922398589065256e-6L,  2.505210838544171877505e-8L,   -1.605904383682161459939e-10L,
+    7.647163731819816475901e-13L,  -2.811457254345520763199e-15L, 8.220635246624329716956e-18L,
+    -1.957294106339126123085e-20L, 3.868170170630684037717e-23L,  -6.446950284384473396195e-26L,
+    9.183689863795546148426e-29L,  -1.130996288644771693156e-31L};
 // With y = u² = (θ/2)²: (sin u − u cos u)/u³ = Σ_{k≥1} (−1)^(k+1) 2k y^(k−1) / (2k+1)!
 constexpr long double sin_minus_u_cos_c[] = {
-    3.333333333333333333333e-1L,  -3.333333333333333333333e-2L, 1.190476190476190476190e-3L,
-    -2.204585537918871252205e-5L, 2.505210838544171877505e-7L,  -1.927085260418593751927e-9L,
-    1.070602922454774306626e-11L, -4.498331606952833221118e-14L, 1.479714344392379349052e-16L,
-    -3.914588212678252246170e-19L, 8.509974375387504882977e-22L, -1.547268068252273615087e-24L,
-    2.387759364586841998591e-27L, -3.166789608205360740836e-30L};
+    3.333333333333333333333e-1L,   -3.333333333333333333333e-2L,  1.190476190476190476190e-3L,
+    -2.204585537918871252205e-5L,  2.505210838544171877505e-7L,   -1.927085260418593751927e-9L,
+    1.070602922454774306626e-11L,  -4.498331606952833221118e-14L, 1.479714344392379349052e-16L,
+    -3.914588212678252246170e-19L, 8.509974375387504882977e-22L,  -1.547268068252273615087e-24L,
+    2.387759364586841998591e-27L,  -3.166789608205360740836e-30L};
 // sin u / u = Σ (−1)^k y^k / (2k+1)!
 constexpr long double sinc_c[] = {
-    1.000000000000000000000e+0L,  -1.666666666666666666667e-1L, 8.333333333333333333333e-3L,
-    -1.984126984126984126984e-4L, 2.755731922398589065256e-6L,  -2.505210838544171877505e-8L,
-    1.605904383682161459939e-10L, -7.647163731819816475901e-13L, 2.811457254345520763199e-15L,
-    -8.220635246624329716956e-18L, 1.957294106339126123085e-20L, -3.868170170630684037717e-23L,
-    6.446950284384473396195e-26L, -9.183689863795546148426e-29L};
+    1.000000000000000000000e+0L,   -1.666666666666666666667e-1L,  8.333333333333333333333e-3L,
+    -1.984126984126984126984e-4L,  2.755731922398589065256e-6L,   -2.505210838544171877505e-8L,
+    1.605904383682161459939e-10L,  -7.647163731819816475901e-13L, 2.811457254345520763199e-15L,
+    -8.220635246624329716956e-18L, 1.957294106339126123085e-20L,  -3.868170170630684037717e-23L,
+    6.446950284384473396195e-26L,  -9.183689863795546148426e-29L};
 // (2(1 − cos θ) − θ sin θ)/θ⁴ = −2 d/dx of (1 − cos θ)/θ²
 constexpr long double rate_d1_c[] = {
-    8.333333333333333333333e-2L,  -5.555555555555555555556e-3L, 1.488095238095238095238e-4L,
-    -2.204585537918871252205e-6L, 2.087675698786809897921e-8L,  -1.376489471727566965662e-10L,
-    6.691268265342339416413e-13L, -2.499073114973796233955e-15L, 7.398571721961896745260e-18L,
-    -1.779358278490114657350e-20L, 3.545822656411460367907e-23L, -5.951031031739513904180e-26L,
-    8.527712016381578566395e-29L, -1.055596536068453580279e-31L};
+    8.333333333333333333333e-2L,   -5.555555555555555555556e-3L,  1.488095238095238095238e-4L,
+    -2.204585537918871252205e-6L,  2.087675698786809897921e-8L,   -1.376489471727566965662e-10L,
+    6.691268265342339416413e-13L,  -2.499073114973796233955e-15L, 7.398571721961896745260e-18L,
+    -1.779358278490114657350e-20L, 3.545822656411460367907e-23L,  -5.951031031739513904180e-26L,
+    8.527712016381578566395e-29L,  -1.055596536068453580279e-31L};
 // (3 sin θ − θ cos θ − 2θ)/θ⁵ = 2 d/dx of (θ − sin θ)/θ³
 constexpr long double rate_d2_c[] = {
-    -1.666666666666666666667e-2L, 7.936507936507936507937e-4L,  -1.653439153439153439153e-5L,
-    2.004168670835337502004e-7L,  -1.605904383682161459939e-9L, 9.176596478183779771081e-12L,
-    -3.936040156083729068479e-14L, 1.315301639459892754713e-16L, -3.523129391410427021553e-19L,
-    7.736340341261368075434e-22L, -1.418329062564584147163e-24L, 2.204085567310931075622e-27L,
+    -1.666666666666666666667e-2L,  7.936507936507936507937e-4L,   -1.653439153439153439153e-5L,
+    2.004168670835337502004e-7L,   -1.605904383682161459939e-9L,  9.176596478183779771081e-12L,
+    -3.936040156083729068479e-14L, 1.315301639459892754713e-16L,  -3.523129391410427021553e-19L,
+    7.736340341261368075434e-22L,  -1.418329062564584147163e-24L, 2.204085567310931075622e-27L,
     -2.940590350476406402205e-30L, 3.405150116349850258964e-33L};
 
 /// (1 − cos θ)/θ² as a function of x = θ².
@@ -230,8 +230,7 @@ template <typename T>
   const T w2 = w * w;
   if (s2 < quatframe::detail::constant<T>(detail::log_series_limit<T>()) * w2) {
     const T t2 = s2 / w2;  // tan²(θ/2)
-    const T atan_ratio =
-        T(1) - t2 * (T(1) / T(3) - t2 * (T(1) / T(5) - t2 * (T(1) / T(7) - t2 / T(9))));  // atan t / t
+    const T atan_ratio = T(1) - t2 * (T(1) / T(3) - t2 * (T(1) / T(5) - t2 * (T(1) / T(7) - t2 / T(9))));  // atan t / t
     return (T(-2) * atan_ratio / w) * v;
   }
   const T s = sqrt(s2);
@@ -289,13 +288,15 @@ template <typename T>
 
 /// x ⊕ φ: x ⊗ Exp(φ) (right) or Exp(φ) ⊗ x (left).
 template <typename T>
-[[nodiscard]] Quaternion<T> plus(const Quaternion<T>& x, const Vector3<T>& phi, Perturbation form) noexcept(quatframe::detail::nothrow_scalar<T>) {
+[[nodiscard]] Quaternion<T> plus(const Quaternion<T>& x, const Vector3<T>& phi,
+                                 Perturbation form) noexcept(quatframe::detail::nothrow_scalar<T>) {
   return form == Perturbation::right ? x * so3::exp(phi) : so3::exp(phi) * x;
 }
 
 /// y ⊖ x: Log(x⁻¹ ⊗ y) (right) or Log(y ⊗ x⁻¹) (left), so that x ⊕ (y ⊖ x) = ±y.
 template <typename T>
-[[nodiscard]] Vector3<T> minus(const Quaternion<T>& y, const Quaternion<T>& x, Perturbation form) noexcept(quatframe::detail::nothrow_scalar<T>) {
+[[nodiscard]] Vector3<T> minus(const Quaternion<T>& y, const Quaternion<T>& x,
+                               Perturbation form) noexcept(quatframe::detail::nothrow_scalar<T>) {
   return form == Perturbation::right ? so3::log(x.conjugate() * y) : so3::log(y * x.conjugate());
 }
 
@@ -303,14 +304,16 @@ template <typename T>
 
 /// Exp(φ) and J = d Exp(φ)/dφ: Jr(φ) in the right form, Jl(φ) in the left.
 template <typename T>
-Quaternion<T> exp(const Vector3<T>& phi, Perturbation form, Matrix3<T>& J_out_phi) noexcept(quatframe::detail::nothrow_scalar<T>) {
+Quaternion<T> exp(const Vector3<T>& phi, Perturbation form,
+                  Matrix3<T>& J_out_phi) noexcept(quatframe::detail::nothrow_scalar<T>) {
   J_out_phi = form == Perturbation::right ? right_jacobian(phi) : left_jacobian(phi);
   return so3::exp(phi);
 }
 
 /// Log(q) and J = d Log(q)/dq: Jr(φ)⁻¹ in the right form, Jl(φ)⁻¹ in the left.
 template <typename T>
-Vector3<T> log(const Quaternion<T>& q, Perturbation form, Matrix3<T>& J_out_q) noexcept(quatframe::detail::nothrow_scalar<T>) {
+Vector3<T> log(const Quaternion<T>& q, Perturbation form,
+               Matrix3<T>& J_out_q) noexcept(quatframe::detail::nothrow_scalar<T>) {
   Vector3<T> phi = so3::log(q);
   J_out_q = form == Perturbation::right ? right_jacobian_inverse(phi) : left_jacobian_inverse(phi);
   return phi;
@@ -332,7 +335,8 @@ Quaternion<T> compose(const Quaternion<T>& a, const Quaternion<T>& b, Perturbati
 
 /// a⁻¹ (the conjugate of a unit a) with J_out_a: −M(a) in the right form, −M(a)ᵀ in the left.
 template <typename T>
-Quaternion<T> inverse(const Quaternion<T>& a, Perturbation form, Matrix3<T>& J_out_a) noexcept(quatframe::detail::nothrow_scalar<T>) {
+Quaternion<T> inverse(const Quaternion<T>& a, Perturbation form,
+                      Matrix3<T>& J_out_a) noexcept(quatframe::detail::nothrow_scalar<T>) {
   const Matrix3<T> m = matrix_from_quaternion(a);
   J_out_a = form == Perturbation::right ? Matrix3<T>(-m) : Matrix3<T>(-m.transpose());
   return a.conjugate();

@@ -41,14 +41,17 @@ class QuaternionSpline {
     const std::size_t n = times_.size();
     if (keys.size() != n) {
       ::quatframe::detail::raise(ErrorCode::too_few,
-                  std::to_string(n) + " times for " + std::to_string(keys.size()) + " key rotations");
+                                 std::to_string(n) + " times for " + std::to_string(keys.size()) + " key rotations");
     }
-    if (n < 2) ::quatframe::detail::raise(ErrorCode::too_few, "a rotation spline needs at least 2 keys, got " + std::to_string(n));
+    if (n < 2)
+      ::quatframe::detail::raise(ErrorCode::too_few,
+                                 "a rotation spline needs at least 2 keys, got " + std::to_string(n));
     for (std::size_t i = 0; i < n; ++i) {
       detail::require_finite(("time of key " + std::to_string(i + 1)).c_str(), times_[i]);
       if (i > 0 && !(times_[i] > times_[i - 1])) {
-        ::quatframe::detail::raise(ErrorCode::not_increasing, "key times must increase: key " + std::to_string(i + 1) + " at " +
-                                                   detail::str(times_[i]) + " follows " + detail::str(times_[i - 1]));
+        ::quatframe::detail::raise(ErrorCode::not_increasing, "key times must increase: key " + std::to_string(i + 1) +
+                                                                  " at " + detail::str(times_[i]) + " follows " +
+                                                                  detail::str(times_[i - 1]));
       }
       check_unit_quaternion(keys[i], tol);
       keys_.push_back(keys[i].normalized());
@@ -94,8 +97,8 @@ class QuaternionSpline {
   [[nodiscard]] static Vector3<T> nonlinear_term(const Vector3<T>& phi, const Vector3<T>& phi_dot) {
     const T x = phi.squaredNorm();
     const Vector3<T> c = phi.cross(phi_dot);
-    return phi.dot(phi_dot) * (so3::detail::rate_coefficient_1(x) * c +
-                               so3::detail::rate_coefficient_2(x) * phi.cross(c)) +
+    return phi.dot(phi_dot) *
+               (so3::detail::rate_coefficient_1(x) * c + so3::detail::rate_coefficient_2(x) * phi.cross(c)) +
            so3::detail::theta_minus_sin_over_cube(x) * phi_dot.cross(c);
   }
 
@@ -103,7 +106,8 @@ class QuaternionSpline {
     detail::require_finite("spline time", t);
     if (t < times_.front() || t > times_.back()) {
       ::quatframe::detail::raise(ErrorCode::out_of_range, "time " + detail::str(t) + " is outside the spline's keys [" +
-                                               detail::str(times_.front()) + ", " + detail::str(times_.back()) + "]");
+                                                              detail::str(times_.front()) + ", " +
+                                                              detail::str(times_.back()) + "]");
     }
     const auto it = std::upper_bound(times_.begin(), times_.end(), t);
     std::size_t i = static_cast<std::size_t>(it - times_.begin());
@@ -136,7 +140,8 @@ class QuaternionSpline {
       h[i] = (times_[i + 1] - times_[i]) / span;
       if (!(h[i] > T(0)) || !detail::is_finite(h[i])) {
         ::quatframe::detail::raise(ErrorCode::not_increasing, "key times " + detail::str(times_[i]) + " and " +
-                                                   detail::str(times_[i + 1]) + " are too close to tell apart");
+                                                                  detail::str(times_[i + 1]) +
+                                                                  " are too close to tell apart");
       }
       delta[i] = so3::minus(keys_[i + 1], keys_[i], so3::Perturbation::left);
     }
@@ -166,8 +171,8 @@ class QuaternionSpline {
         if (r > 0) pivot -= lower[r] * reduced_upper[r - 1];
         const T det = pivot.determinant();
         if (!(abs(det) > T(0)) || !detail::is_finite(det)) {
-          ::quatframe::detail::raise(ErrorCode::singular,
-                                     "the rotation spline's system cannot be solved: key times are too unevenly spaced");
+          ::quatframe::detail::raise(
+              ErrorCode::singular, "the rotation spline's system cannot be solved: key times are too unevenly spaced");
         }
         pivot_inverse[r] = pivot.inverse();
         reduced_upper[r] = pivot_inverse[r] * upper[r];
@@ -205,9 +210,10 @@ class QuaternionSpline {
         }
       }
       if (!settled) {
-        ::quatframe::detail::raise(ErrorCode::singular,
-                    "the rotation spline's angular velocities did not settle; are neighbouring keys more than a "
-                    "half turn apart?");
+        ::quatframe::detail::raise(
+            ErrorCode::singular,
+            "the rotation spline's angular velocities did not settle; are neighbouring keys more than a "
+            "half turn apart?");
       }
     }
     start_tangent_.resize(m);
@@ -216,15 +222,16 @@ class QuaternionSpline {
       start_tangent_[i] = h[i] * omega[i];                  // h·φ̇ at the segment's start (Jl(0) = I)
       end_tangent_[i] = h[i] * (jr_inv[i] * omega[i + 1]);  // h·φ̇ at its end
       if (!start_tangent_[i].allFinite() || !end_tangent_[i].allFinite()) {
-        ::quatframe::detail::raise(ErrorCode::singular, "the rotation spline overflows: key times are too unevenly spaced");
+        ::quatframe::detail::raise(ErrorCode::singular,
+                                   "the rotation spline overflows: key times are too unevenly spaced");
       }
     }
   }
 
   std::vector<T> times_;
-  std::vector<Quaternion<T>> keys_;   // the key ^A_B qᵢ, normalised
-  std::vector<Vector3<T>> delta_;     // Δᵢ = qᵢ₊₁ ⊖ qᵢ in the left form, in B
-  std::vector<Vector3<T>> start_tangent_;   // hᵢ·φ̇ at the start and end of each segment
+  std::vector<Quaternion<T>> keys_;        // the key ^A_B qᵢ, normalised
+  std::vector<Vector3<T>> delta_;          // Δᵢ = qᵢ₊₁ ⊖ qᵢ in the left form, in B
+  std::vector<Vector3<T>> start_tangent_;  // hᵢ·φ̇ at the start and end of each segment
   std::vector<Vector3<T>> end_tangent_;
   int iterations_ = 0;
 };

@@ -16,11 +16,17 @@ struct RigidTransform {
   Quaternion<T> rotation;
   Vector3<T> translation = Vector3<T>::Zero();
 
-  [[nodiscard]] static RigidTransform identity() noexcept(detail::nothrow_scalar<T>) { return {Quaternion<T>(), Vector3<T>::Zero()}; }
+  [[nodiscard]] static RigidTransform identity() noexcept(detail::nothrow_scalar<T>) {
+    return {Quaternion<T>(), Vector3<T>::Zero()};
+  }
   /// Point: rotate, then translate.
-  [[nodiscard]] Vector3<T> apply_to_point(const Vector3<T>& p_in_From) const noexcept(detail::nothrow_scalar<T>) { return transform(rotation, p_in_From) + translation; }
+  [[nodiscard]] Vector3<T> apply_to_point(const Vector3<T>& p_in_From) const noexcept(detail::nothrow_scalar<T>) {
+    return transform(rotation, p_in_From) + translation;
+  }
   /// Direction: rotate only.
-  [[nodiscard]] Vector3<T> apply_to_direction(const Vector3<T>& d_in_From) const noexcept(detail::nothrow_scalar<T>) { return transform(rotation, d_in_From); }
+  [[nodiscard]] Vector3<T> apply_to_direction(const Vector3<T>& d_in_From) const noexcept(detail::nothrow_scalar<T>) {
+    return transform(rotation, d_in_From);
+  }
   /// To ← From becomes From ← To: rotation conjugated, translation −R⁻¹ · t.
   [[nodiscard]] RigidTransform inverse() const noexcept(detail::nothrow_scalar<T>) {
     const Quaternion<T> inv = rotation.conjugate();
@@ -38,7 +44,8 @@ struct RigidTransform {
 /// (C ← B) ∘ (B ← A) = C ← A: rotation ^B_C q ⊗ ^A_B q (renormalised, as FrameRotation's
 /// product, so that chains of transforms stay rigid), translation R_CB · t_BA + t_CB.
 template <typename T>
-[[nodiscard]] RigidTransform<T> operator*(const RigidTransform<T>& C_from_B, const RigidTransform<T>& B_from_A) noexcept(detail::nothrow_scalar<T>) {
+[[nodiscard]] RigidTransform<T> operator*(const RigidTransform<T>& C_from_B,
+                                          const RigidTransform<T>& B_from_A) noexcept(detail::nothrow_scalar<T>) {
   return {renormalized(C_from_B.rotation * B_from_A.rotation), C_from_B.apply_to_point(B_from_A.translation)};
 }
 
@@ -46,7 +53,8 @@ template <typename T>
 /// (0, 0, 0, 1) (Error(not_orthonormal) otherwise — it is no rigid motion), the rotation block
 /// passes check_rotation_matrix, the translation is finite.
 template <typename T>
-[[nodiscard]] RigidTransform<T> rigid_transform_from_matrix(const Eigen::Matrix<T, 4, 4>& h, const T& tol = default_tolerance<T>()) {
+[[nodiscard]] RigidTransform<T> rigid_transform_from_matrix(const Eigen::Matrix<T, 4, 4>& h,
+                                                            const T& tol = default_tolerance<T>()) {
   if (!(h(3, 0) == T(0) && h(3, 1) == T(0) && h(3, 2) == T(0) && h(3, 3) == T(1))) {
     ::quatframe::detail::raise(ErrorCode::not_orthonormal, "homogeneous matrix's last row is not (0, 0, 0, 1)");
   }
@@ -76,8 +84,8 @@ class FrameTransform {
   /// From's turned by `turn` (FrameRotation<To, From>, e.g. from_axis_angle with the axis in
   /// From, as the seed builds its frames), and To's origin is the point `origin_of_To` written in
   /// From. The result carries From coordinates to To: p_To = turn · (p_From − origin_of_To).
-  [[nodiscard]] static FrameTransform turned_and_moved(const FrameRotation<To, From, T>& turn,
-                                                       const Point<From, T>& origin_of_To) noexcept(detail::nothrow_scalar<T>) {
+  [[nodiscard]] static FrameTransform turned_and_moved(
+      const FrameRotation<To, From, T>& turn, const Point<From, T>& origin_of_To) noexcept(detail::nothrow_scalar<T>) {
     return FrameTransform(RigidTransform<T>{turn.quaternion(), -(turn * origin_of_To.coords())});
   }
   /// Refused: a transform of other frames or scalar type (the message says which).
@@ -89,14 +97,14 @@ class FrameTransform {
   [[nodiscard]] static FrameTransform identity() noexcept(detail::nothrow_scalar<T>) { return FrameTransform(); }
   /// From a homogeneous matrix [^From_To M, origin of From in To; 0 0 0 1], validated
   /// (see rigid_transform_from_matrix).
-  [[nodiscard]] static FrameTransform from_matrix(const Eigen::Matrix<T, 4, 4>& h, const T& tol = default_tolerance<T>()) {
+  [[nodiscard]] static FrameTransform from_matrix(const Eigen::Matrix<T, 4, 4>& h,
+                                                  const T& tol = default_tolerance<T>()) {
     return FrameTransform(rigid_transform_from_matrix(h, tol));
   }
   /// The same, or the ErrorCode from_matrix would throw (not_orthonormal for a last row that is
   /// not 0 0 0 1, non_finite, or the rotation block's problem).
-  [[nodiscard]] static Result<FrameTransform> try_from_matrix(const Eigen::Matrix<T, 4, 4>& h,
-                                                              const T& tol = default_tolerance<T>()) noexcept(
-      std::is_floating_point_v<T>) {
+  [[nodiscard]] static Result<FrameTransform> try_from_matrix(
+      const Eigen::Matrix<T, 4, 4>& h, const T& tol = default_tolerance<T>()) noexcept(std::is_floating_point_v<T>) {
     if (!(h(3, 0) == T(0) && h(3, 1) == T(0) && h(3, 2) == T(0) && h(3, 3) == T(1))) return ErrorCode::not_orthonormal;
     const Matrix3<T> r = h.template topLeftCorner<3, 3>();
     const Vector3<T> t = h.template topRightCorner<3, 1>();
@@ -120,7 +128,8 @@ class FrameTransform {
   }
 
   template <typename RhsTo, typename RhsFrom>
-  [[nodiscard]] FrameTransform<To, RhsFrom, T> operator*(const FrameTransform<RhsTo, RhsFrom, T>& rhs) const noexcept(detail::nothrow_scalar<T>) {
+  [[nodiscard]] FrameTransform<To, RhsFrom, T> operator*(const FrameTransform<RhsTo, RhsFrom, T>& rhs) const
+      noexcept(detail::nothrow_scalar<T>) {
     static_assert(std::is_same_v<From, RhsTo>,
                   "quatframe: frames do not chain: in FrameTransform<C, B> * FrameTransform<B, A> the left "
                   "side's From frame must be the right side's To frame");
@@ -142,7 +151,8 @@ class FrameTransform {
   };
   /// self ⊕ (turn, shift): rotation().plus(turn), origin() + shift.
   template <typename F>
-  [[nodiscard]] FrameTransform plus(const Tangent<F, T>& turn, const Direction<To, T>& shift) const noexcept(detail::nothrow_scalar<T>) {
+  [[nodiscard]] FrameTransform plus(const Tangent<F, T>& turn, const Direction<To, T>& shift) const
+      noexcept(detail::nothrow_scalar<T>) {
     return FrameTransform(rotation().plus(turn), origin() + shift);
   }
   /// self ⊖ x = (rotation().minus<F>(x.rotation()), origin() − x.origin()), so that
@@ -154,7 +164,8 @@ class FrameTransform {
 
   /// A point is rotated and translated, a direction only rotated; the vector must be in From.
   template <typename F, typename K>
-  [[nodiscard]] FrameVector<To, K, T> operator*(const FrameVector<F, K, T>& v) const noexcept(detail::nothrow_scalar<T>) {
+  [[nodiscard]] FrameVector<To, K, T> operator*(const FrameVector<F, K, T>& v) const
+      noexcept(detail::nothrow_scalar<T>) {
     static_assert(std::is_same_v<F, From>, "quatframe: the vector is not in the transform's From frame");
     if constexpr (std::is_same_v<K, point_kind>) {
       return FrameVector<To, K, T>(t_.apply_to_point(v.coords()));
@@ -176,7 +187,8 @@ class FrameTransform {
 
 /// A pure rotation moves points and directions alike (the two frames share their origin).
 template <typename To, typename From, typename T, typename F, typename K>
-[[nodiscard]] FrameVector<To, K, T> operator*(const FrameRotation<To, From, T>& r, const FrameVector<F, K, T>& v) noexcept(detail::nothrow_scalar<T>) {
+[[nodiscard]] FrameVector<To, K, T> operator*(const FrameRotation<To, From, T>& r,
+                                              const FrameVector<F, K, T>& v) noexcept(detail::nothrow_scalar<T>) {
   static_assert(std::is_same_v<F, From>, "quatframe: the vector is not in the rotation's From frame");
   return FrameVector<To, K, T>(r * v.coords());
 }

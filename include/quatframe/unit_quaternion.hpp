@@ -14,9 +14,8 @@ namespace quatframe {
 /// Why q is not a finite quaternion with |‖q‖ − 1| ≤ tol (non_finite, zero_norm, not_unit), or
 /// nothing when it is: check_unit_quaternion's test, without throwing or building a message.
 template <typename T>
-[[nodiscard]] std::optional<ErrorCode> unit_quaternion_problem(const Quaternion<T>& q,
-                                                               const T& tol = default_tolerance<T>()) noexcept(
-    std::is_floating_point_v<T>) {
+[[nodiscard]] std::optional<ErrorCode> unit_quaternion_problem(
+    const Quaternion<T>& q, const T& tol = default_tolerance<T>()) noexcept(std::is_floating_point_v<T>) {
   using std::abs;
   using std::sqrt;
   if (!(detail::is_finite(q.w()) && detail::is_finite(q.x()) && detail::is_finite(q.y()) && detail::is_finite(q.z()))) {
@@ -36,7 +35,8 @@ void check_unit_quaternion(const Quaternion<T>& q, const T& tol = default_tolera
   const std::optional<ErrorCode> problem = unit_quaternion_problem(q, tol);
   if (!problem) return;
   switch (*problem) {
-    case ErrorCode::non_finite: ::quatframe::detail::raise(*problem, "quaternion contains NaN or infinity");
+    case ErrorCode::non_finite:
+      ::quatframe::detail::raise(*problem, "quaternion contains NaN or infinity");
     case ErrorCode::zero_norm:
       ::quatframe::detail::raise(*problem, "quaternion is zero: (0, 0, 0, 0) is no rotation");
     default:
@@ -72,7 +72,8 @@ template <typename T>
 /// it carries the coordinates ^A v of a vector to ^B v. Evaluated as
 /// v + 2w(u × v) + 2u × (u × v) with u the vector part: 15 multiplications, same result.
 template <typename T, typename Derived>
-[[nodiscard]] Vector3<T> transform(const Quaternion<T>& q, const Eigen::MatrixBase<Derived>& v) noexcept(detail::nothrow_scalar<T>) {
+[[nodiscard]] Vector3<T> transform(const Quaternion<T>& q,
+                                   const Eigen::MatrixBase<Derived>& v) noexcept(detail::nothrow_scalar<T>) {
   const T &w = q.w(), &ux = q.x(), &uy = q.y(), &uz = q.z();
   const T &x = v(0), &y = v(1), &z = v(2);  // references: no copy for a Jet or AutoDiff scalar
   // t = 2 u × v; result = v + w t + u × t, written out so the compiler keeps it in registers.

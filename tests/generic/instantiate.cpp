@@ -246,10 +246,9 @@ template void quaternions_from_euler(const S*, S*, std::size_t, EulerSequence, E
 #endif
 template void transform_vectors(const FrameRotation<B, A, S>&, const Direction<A, S>*, Direction<B, S>*,
                                 std::size_t) noexcept;
-template void transform_vectors(const FrameTransform<B, A, S>&, const Point<A, S>*, Point<B, S>*,
+template void transform_vectors(const FrameTransform<B, A, S>&, const Point<A, S>*, Point<B, S>*, std::size_t) noexcept;
+template void compose_rotations(const FrameRotation<C, B, S>*, const FrameRotation<B, A, S>*, FrameRotation<C, A, S>*,
                                 std::size_t) noexcept;
-template void compose_rotations(const FrameRotation<C, B, S>*, const FrameRotation<B, A, S>*,
-                                FrameRotation<C, A, S>*, std::size_t) noexcept;
 template void euler_from_rotations(const FrameRotation<B, A, S>*, S*, std::size_t, EulerSequence, EulerFrame, bool*,
                                    S) noexcept;
 template void transform_columns(const Q&, const Eigen::Ref<const Matrix3X<S>>&, Eigen::Ref<Matrix3X<S>>);

@@ -1,9 +1,9 @@
 // quatframe internals: scalar helpers that also work for autodiff scalars.
 #pragma once
 
-#include <cmath>
 #include <math.h>  // glibc's sincos (a GNU extension, declared with _GNU_SOURCE)
 #include <charconv>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -58,8 +58,8 @@ struct base_real<T, std::enable_if_t<!std::is_floating_point_v<T> && has_value_m
   using type = typename base_real<std::decay_t<decltype(std::declval<const T&>().value())>>::type;
 };
 template <typename T>
-struct base_real<T, std::enable_if_t<!std::is_floating_point_v<T> && !has_value_member<T>::value &&
-                                     has_a_member<T>::value>> {
+struct base_real<
+    T, std::enable_if_t<!std::is_floating_point_v<T> && !has_value_member<T>::value && has_a_member<T>::value>> {
   using type = typename base_real<std::decay_t<decltype(std::declval<const T&>().a)>>::type;
 };
 template <typename T>
