@@ -15,6 +15,17 @@
 
 namespace quatframe {
 
+namespace detail {
+/// The quaternions ^From_To q of typed rotations, in order.
+template <typename To, typename From, typename T>
+std::vector<Quaternion<T>> quaternions_of(const std::vector<FrameRotation<To, From, T>>& rs) {
+  std::vector<Quaternion<T>> qs;
+  qs.reserve(rs.size());
+  for (const auto& r : rs) qs.push_back(r.quaternion());
+  return qs;
+}
+}  // namespace detail
+
 /// The C² rotation spline through timed keys FrameRotation<To, From> (QuaternionSpline typed):
 /// rotation(t) is a FrameRotation<To, From>, the angular velocity and acceleration of To
 /// relative to From are tangents written in To (what a gyroscope fixed in To reads) or, asked
@@ -24,7 +35,7 @@ class RotationSpline {
  public:
   /// Throws as QuaternionSpline's constructor (the keys are unit already).
   RotationSpline(std::vector<T> times, const std::vector<FrameRotation<To, From, T>>& keys)
-      : spline_(std::move(times), quaternions(keys)) {}
+      : spline_(std::move(times), detail::quaternions_of(keys)) {}
 
   [[nodiscard]] T start_time() const { return spline_.start_time(); }
   [[nodiscard]] T end_time() const { return spline_.end_time(); }
@@ -49,12 +60,6 @@ class RotationSpline {
   [[nodiscard]] const QuaternionSpline<T>& quaternion_spline() const { return spline_; }
 
  private:
-  static std::vector<Quaternion<T>> quaternions(const std::vector<FrameRotation<To, From, T>>& keys) {
-    std::vector<Quaternion<T>> qs;
-    qs.reserve(keys.size());
-    for (const auto& k : keys) qs.push_back(k.quaternion());
-    return qs;
-  }
   template <typename F>
   [[nodiscard]] Tangent<F, T> in_frame(const Vector3<T>& in_To, const T& t) const {
     static_assert(std::is_same_v<F, To> || std::is_same_v<F, From>,
@@ -97,15 +102,6 @@ template <typename A, typename B, typename T>
   return {FrameRotation<B, A, T>::from_unit_quaternion_unchecked(r.rotation), r.rssd, r.unique, r.covariance};
 }
 
-namespace detail {
-template <typename To, typename From, typename T>
-std::vector<Quaternion<T>> quaternions_of(const std::vector<FrameRotation<To, From, T>>& rs) {
-  std::vector<Quaternion<T>> qs;
-  qs.reserve(rs.size());
-  for (const auto& r : rs) qs.push_back(r.quaternion());
-  return qs;
-}
-}  // namespace detail
 
 /// The chordal mean of rotations of the same frames (a vector of FrameRotation<To, From> cannot
 /// hold any other). Throws as the untyped chordal_mean.
