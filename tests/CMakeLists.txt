@@ -18,7 +18,8 @@ add_executable(quatframe_tests
   batch_test.cpp
   so3_test.cpp
   calculus_test.cpp
-  typed_calculus_test.cpp)
+  typed_calculus_test.cpp
+  atan2_test.cpp)
 find_path(QUATFRAME_CERES_JET_DIR ceres/jet.h)
 if(QUATFRAME_CERES_JET_DIR)
   target_sources(quatframe_tests PRIVATE jet_test.cpp)  # ceres Jet, header only
