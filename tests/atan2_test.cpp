@@ -85,8 +85,8 @@ void expect_special_cases_as_libm() {
   const Real inf = std::numeric_limits<Real>::infinity(), nan = std::numeric_limits<Real>::quiet_NaN();
   const Real min = std::numeric_limits<Real>::min(), denorm = std::numeric_limits<Real>::denorm_min();
   const Real max = std::numeric_limits<Real>::max();
-  const Real values[] = {Real(0), -Real(0), Real(1),  -Real(1), Real(0.5), inf,    -inf,   nan,
-                         min,     -min,     denorm, -denorm,  max,       -max,   Real(3) * min, Real(1e-30)};
+  const Real values[] = {Real(0), -Real(0), Real(1), -Real(1), Real(0.5), inf,  -inf,          nan,
+                         min,     -min,     denorm,  -denorm,  max,       -max, Real(3) * min, Real(1e-30)};
   for (const Real y : values) {
     for (const Real x : values) {
       const Real got = quatframe::detail::octant_atan2(y, x), expected = std::atan2(y, x);
@@ -101,9 +101,9 @@ void expect_special_cases_as_libm() {
     }
   }
   // The cases whose answer is a rule, not a rounding: exactly libm's, signed zeros included.
-  const std::pair<Real, Real> rules[] = {{Real(0), Real(1)}, {-Real(0), Real(1)}, {Real(0), -Real(0)},
-                                         {-Real(0), -Real(1)}, {inf, inf}, {Real(1), -inf},
-                                         {Real(1), Real(1)}, {Real(1), Real(0)}, {-Real(1), -Real(1)}};
+  const std::pair<Real, Real> rules[] = {{Real(0), Real(1)},   {-Real(0), Real(1)}, {Real(0), -Real(0)},
+                                         {-Real(0), -Real(1)}, {inf, inf},          {Real(1), -inf},
+                                         {Real(1), Real(1)},   {Real(1), Real(0)},  {-Real(1), -Real(1)}};
   for (const auto& [y, x] : rules) {
     const Real got = quatframe::detail::octant_atan2(y, x), expected = std::atan2(y, x);
     EXPECT_EQ(got, expected) << "atan2(" << y << ", " << x << ")";
