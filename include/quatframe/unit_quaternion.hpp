@@ -70,16 +70,18 @@ template <typename T>
 
 /// q ⊗ (0, v) ⊗ q*, the seed's ②, for a unit q (not checked). For a frame rotation q = ^A_B q
 /// it carries the coordinates ^A v of a vector to ^B v. Evaluated as
-/// v + 2w(u × v) + 2u × (u × v) with u the vector part: 15 multiplications, same result.
+/// v + 2w(u × v) + 2u × (u × v) with u the vector part: 18 multiplications, same result.
 template <typename T, typename Derived>
 [[nodiscard]] Vector3<T> transform(const Quaternion<T>& q,
                                    const Eigen::MatrixBase<Derived>& v) noexcept(detail::nothrow_scalar<T>) {
   const T &w = q.w(), &ux = q.x(), &uy = q.y(), &uz = q.z();
   const T &x = v(0), &y = v(1), &z = v(2);  // references: no copy for a Jet or AutoDiff scalar
-  // t = 2 u × v; result = v + w t + u × t, written out so the compiler keeps it in registers.
-  const T tx = T(2) * (uy * z - uz * y), ty = T(2) * (uz * x - ux * z), tz = T(2) * (ux * y - uy * x);
-  return Vector3<T>(x + w * tx + (uy * tz - uz * ty), y + w * ty + (uz * tx - ux * tz),
-                    z + w * tz + (ux * ty - uy * tx));
+  // c = u × v, d = u × c; result = v + 2 (c w + d). Written out so the compiler keeps it in
+  // registers, each of the three lanes the same operations in the same order, so that GCC's
+  // superword vectoriser packs them (as it does GLM's, whose order this is).
+  const T cx = uy * z - uz * y, cy = uz * x - ux * z, cz = ux * y - uy * x;
+  const T dx = uy * cz - uz * cy, dy = uz * cx - ux * cz, dz = ux * cy - uy * cx;
+  return Vector3<T>(x + (cx * w + dx) * T(2), y + (cy * w + dy) * T(2), z + (cz * w + dz) * T(2));
 }
 
 }  // namespace quatframe

@@ -49,10 +49,13 @@ EIGEN_ALWAYS_INLINE void rotate_each_aos(const T* q_wxyz, const T* in_xyz, T* ou
   for (std::size_t i = begin; i < end; ++i) {
     const T w = q_wxyz[4 * i], ux = q_wxyz[4 * i + 1], uy = q_wxyz[4 * i + 2], uz = q_wxyz[4 * i + 3];
     const T x = in_xyz[3 * i], y = in_xyz[3 * i + 1], z = in_xyz[3 * i + 2];
-    const T tx = T(2) * (uy * z - uz * y), ty = T(2) * (uz * x - ux * z), tz = T(2) * (ux * y - uy * x);
-    out_xyz[3 * i] = x + w * tx + (uy * tz - uz * ty);
-    out_xyz[3 * i + 1] = y + w * ty + (uz * tx - ux * tz);
-    out_xyz[3 * i + 2] = z + w * tz + (ux * ty - uy * tx);
+    // The scalar transform()'s operations in its order, so that a baseline batch is bit for bit
+    // the scalar result: c = u × v, d = u × c, v + 2 (c w + d).
+    const T cx = uy * z - uz * y, cy = uz * x - ux * z, cz = ux * y - uy * x;
+    const T dx = uy * cz - uz * cy, dy = uz * cx - ux * cz, dz = ux * cy - uy * cx;
+    out_xyz[3 * i] = x + (cx * w + dx) * T(2);
+    out_xyz[3 * i + 1] = y + (cy * w + dy) * T(2);
+    out_xyz[3 * i + 2] = z + (cz * w + dz) * T(2);
   }
 }
 
@@ -67,8 +70,8 @@ struct OneByOneAtan2 {
 /// Euler angles of n quaternions in blocks of 64 bytes whose 3 × block atan2 go to `Atan2::run`
 /// together (SIMD registers in the compiled component), the tail one at a time.
 template <typename Atan2, typename T, typename Plan>
-EIGEN_ALWAYS_INLINE void euler_blocks(const T* q_wxyz, T* angles, std::size_t n, const Plan& plan,
-                                      bool* gimbal_lock, const T& lock_tolerance) noexcept {
+EIGEN_ALWAYS_INLINE void euler_blocks(const T* q_wxyz, T* angles, std::size_t n, const Plan& plan, bool* gimbal_lock,
+                                      const T& lock_tolerance) noexcept {
   constexpr std::size_t block = 64 / sizeof(T) > 0 ? 64 / sizeof(T) : 1;
   std::size_t i = 0;
   for (; i + block <= n; i += block) {
@@ -129,8 +132,8 @@ EIGEN_ALWAYS_INLINE void quaternions_from_matrices_plain(const T* m_rows, T* q_w
 }
 
 template <typename T>
-EIGEN_ALWAYS_INLINE void quaternions_from_euler_plain(const T* angles, T* q_wxyz, std::size_t n,
-                                                      EulerSequence sequence, EulerFrame frame) noexcept {
+EIGEN_ALWAYS_INLINE void quaternions_from_euler_plain(const T* angles, T* q_wxyz, std::size_t n, EulerSequence sequence,
+                                                      EulerFrame frame) noexcept {
   for (std::size_t i = 0; i < n; ++i) {
     const Quaternion<T> q = quaternion_from_euler_unchecked(angles + 3 * i, sequence, frame);
     q_wxyz[4 * i] = q.w();
