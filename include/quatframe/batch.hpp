@@ -84,7 +84,8 @@ void transform_vectors(const T* q_wxyz, const T* in_xyz, T* out_xyz, std::size_t
 /// Blocks of 8 (double) or 16 (float) quaternions share their 3 × 8 or 3 × 16 atan2 calls, which
 /// the compiled kernels send to SLEEF's SIMD atan2 (2, 4 or 8 doubles per register by target;
 /// the tail goes one at a time). The results are those of euler_from_quaternion on each
-/// quaternion to within an ulp: SLEEF's atan2 is within 1 ulp of the true angle, libm's within 0.5.
+/// quaternion to within an ulp: SLEEF's atan2 is within 1 ulp of the true angle, the header's
+/// (detail/atan2.hpp, the scalar call's) within 0.9.
 void euler_from_quaternions(const double* q_wxyz, double* angles, std::size_t n, EulerSequence sequence,
                             EulerFrame frame, bool* gimbal_lock = nullptr,
                             double lock_tolerance = gimbal_lock_tolerance<double>()) noexcept;

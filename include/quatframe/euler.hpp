@@ -333,7 +333,9 @@ template <typename T, typename Plan>
 /// direct, general and computationally efficient method", PLOS ONE 17(11), 2022. Ranges and
 /// the gimbal-lock rule: see EulerAngles. Near (not at) a lock the angles still rebuild q to
 /// within a few ε, since the half-angle terms lose only absolute, not relative, precision.
-/// Its cost is its three atan2 (libm's, here; euler_from_quaternions sends a batch's to SLEEF).
+/// Its cost is its three atan2: for double and float the header's own (detail/atan2.hpp: within
+/// 0.9 ulp, two to three times cheaper than libm's call, no instruction-set macro); for other
+/// scalars the type's atan2. euler_from_quaternions sends a batch's to SLEEF.
 /// `lock_tolerance` (radians) decides EulerAngles::gimbal_lock; it changes no angle.
 template <typename T>
 [[nodiscard]] EulerAngles<T> euler_from_quaternion(const Quaternion<T>& q_A_B, EulerSequence sequence, EulerFrame frame,
