@@ -1,7 +1,7 @@
 // Prints the coefficients of include/quatframe/detail/atan2.hpp's polynomials and their error.
 //
 //   g++ -O2 -I/usr/include/eigen3 scripts/fit_atan_polynomial.cpp -o /tmp/fit_atan
-//   /tmp/fit_atan 13 0.29855   # double: P of degree 12 on s = u² ≤ tan²(0.5)·1.0002
+//   /tmp/fit_atan 13 0.29855   # double: P of degree 12 on s = u² ≤ tan²(0.5)·1.0003
 //   /tmp/fit_atan 7 0.29855    # float (evaluated in double): P of degree 6
 //
 // atan u = u + u s P(s), s = u², P(s) = c0 + c1 s + … fitted by weighted least squares (relative

@@ -30,7 +30,7 @@ std::vector<std::pair<Real, Real>> sample_pairs(int n, std::uint64_t seed) {
   std::normal_distribution<Real> normal;
   std::uniform_real_distribution<Real> uniform(-1, 1);
   std::uniform_int_distribution<int> exponent(-60, 60);
-  const Real cuts[] = {Real(0), Real(std::tan(0.5)), Real(1), Real(std::tan(3 * M_PI / 8)), Real(1e30)};
+  const Real cuts[] = {Real(0), Real(std::tan(0.5)), Real(1), Real(2), Real(1e30)};
   std::vector<std::pair<Real, Real>> pairs;
   pairs.reserve(std::size_t(n));
   for (int i = 0; i < n; ++i) {

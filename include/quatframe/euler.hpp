@@ -6,7 +6,6 @@
 #include <limits>
 #include <string>
 #include <string_view>
-#include <type_traits>
 
 #include "detail/atan2.hpp"
 #include "matrix.hpp"
@@ -103,19 +102,12 @@ struct EulerAngles {
 
 namespace detail {
 /// Wraps an angle in [−3π, 3π] into (−π, π].
-/// For float and double without a jump (a random angle needs wrapping a third of the time, so a
-/// branch would be mispredicted often): 2π times a 0/1 weight, exact, subtracted once.
 template <typename T>
 [[nodiscard]] T wrap_pi(T a) {
   const T pi = constant<T>(3.141592653589793238462643383279502884L);
-  if constexpr (std::is_floating_point_v<T>) {
-    const T above = a > pi, below = a <= -pi;
-    return a - (above - below) * (T(2) * pi);
-  } else {
-    if (a > pi) a -= T(2) * pi;
-    if (a <= -pi) a += T(2) * pi;
-    return a;
-  }
+  if (a > pi) a -= T(2) * pi;
+  if (a <= -pi) a += T(2) * pi;
+  return a;
 }
 }  // namespace detail
 

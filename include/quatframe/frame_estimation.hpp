@@ -102,7 +102,6 @@ template <typename A, typename B, typename T>
   return {FrameRotation<B, A, T>::from_unit_quaternion_unchecked(r.rotation), r.rssd, r.unique, r.covariance};
 }
 
-
 /// The chordal mean of rotations of the same frames (a vector of FrameRotation<To, From> cannot
 /// hold any other). Throws as the untyped chordal_mean.
 template <typename To, typename From, typename T>

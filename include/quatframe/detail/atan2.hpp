@@ -49,7 +49,8 @@ namespace quatframe::detail {
   const double den_error = (low || high) ? 0.0 : two_sum_error(b, a, sum);
   const double inverse = 1.0 / den;
   const double u = num * inverse;
-  // u + c is num / (b + a) to about 2^-106 relative: the residual num − u·den is exact (fma).
+  // u + c is the exact quotient (of b + a itself in the middle octant) to about 2^-106 relative:
+  // the residual num − u·den is exact (fma).
   const double c = (std::fma(-u, den, num) - u * den_error) * inverse;
   const double s = u * u;
   // P(s) = c0 + s (c1 + s Q(s)): Q of degree 10 by Estrin's scheme (depth 4 instead of Horner's
