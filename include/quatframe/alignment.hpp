@@ -134,6 +134,11 @@ template <typename T>
     sum += (weights.empty() ? T(1) : weights[i]) * (b_in_B[i] - m * a_in_A[i]).squaredNorm();
   }
   result.rssd = sqrt(sum);
+  if (n == 1) {
+    // One pair: the minimal rotation lays a exactly along b, so the residual is the difference of
+    // their lengths (without the rounding of M·a, which leaves ~1e-16 for equal lengths).
+    result.rssd = sqrt(weights.empty() ? T(1) : weights[0]) * abs(b_in_B[0].norm() - a_in_A[0].norm());
+  }
   return result;
 }
 

@@ -34,12 +34,6 @@ std::string frame_name() {
 }
 }  // namespace detail
 
-/// What a lookup may do beyond a moving frame's data.
-enum class Extrapolation {
-  refuse,  ///< a time outside [first, last] sample is Error(out_of_range), naming the range
-  allow,   ///< continue along the nearest two samples (constant angular and linear rate)
-};
-
 /// One frame as the graph lists it.
 struct FrameInfo {
   std::string name;

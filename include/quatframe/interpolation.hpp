@@ -8,6 +8,13 @@
 
 namespace quatframe {
 
+/// What an interpolation (a frame-graph lookup, a spline) may do outside its data.
+enum class Extrapolation {
+  refuse,  ///< a time outside [first, last] sample is Error(out_of_range), naming the range
+  allow,   ///< continue the end piece: the nearest two samples of a frame graph (constant
+           ///< angular and linear rate), the end segment's cubic of a spline
+};
+
 /// Spherical linear interpolation from unit q0 (s = 0) to unit q1 (s = 1) along the shorter
 /// arc (q1 is negated when q0·q1 < 0), at constant angular rate: q0 ⊗ exp(s · log(q0* ⊗ q1)).
 /// Evaluated as sin((1−s)θ)/sin θ · q0 + sin(sθ)/sin θ · q1 with the angle θ between the two as

@@ -293,11 +293,25 @@ template <typename T>
   return form == Perturbation::right ? x * so3::exp(phi) : so3::exp(phi) * x;
 }
 
+namespace detail {
+/// y ⊗ x* (left) or x* ⊗ y (right) of unit quaternions, written as (yw xw + yv·xv,
+/// xw yv − yw xv ∓ yv × xv) so that the vector part is exactly 0 for y = x: xw yv − yw xv and
+/// v × v cancel term by term, where the component-wise Hamilton product leaves a rounding.
+template <typename T>
+[[nodiscard]] Quaternion<T> relative(const Quaternion<T>& y, const Quaternion<T>& x,
+                                     Perturbation form) noexcept(quatframe::detail::nothrow_scalar<T>) {
+  const Vector3<T> yv = y.vec();
+  const Vector3<T> xv = x.vec();
+  const Vector3<T> c = form == Perturbation::left ? yv.cross(xv) : xv.cross(yv);
+  return Quaternion<T>(y.w() * x.w() + yv.dot(xv), Vector3<T>((x.w() * yv - y.w() * xv) - c));
+}
+}  // namespace detail
+
 /// y ⊖ x: Log(x⁻¹ ⊗ y) (right) or Log(y ⊗ x⁻¹) (left), so that x ⊕ (y ⊖ x) = ±y.
 template <typename T>
 [[nodiscard]] Vector3<T> minus(const Quaternion<T>& y, const Quaternion<T>& x,
                                Perturbation form) noexcept(quatframe::detail::nothrow_scalar<T>) {
-  return form == Perturbation::right ? so3::log(x.conjugate() * y) : so3::log(y * x.conjugate());
+  return so3::log(detail::relative(y, x, form));
 }
 
 // ---- The same operations with their Jacobians (J_out_in: d out / d in, in the given form). ----

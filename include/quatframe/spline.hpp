@@ -21,6 +21,7 @@
 #include <Eigen/Geometry>  // cross products
 #include <Eigen/LU>        // 3×3 inverses and determinants
 
+#include "interpolation.hpp"
 #include "so3.hpp"
 #include "tolerance.hpp"
 #include "unit_quaternion.hpp"
@@ -65,25 +66,26 @@ class QuaternionSpline {
   [[nodiscard]] int iterations() const { return iterations_; }
 
   /// ^A_B q at time t (the keys exactly at their times). Throws Error(out_of_range) outside
-  /// [start_time, end_time].
-  [[nodiscard]] Quaternion<T> rotation(const T& t) const {
-    const Segment s = locate(t);
+  /// [start_time, end_time] unless `extrapolation` allows it: then the first or last segment's
+  /// cubic goes on (as scipy's RotationSpline does).
+  [[nodiscard]] Quaternion<T> rotation(const T& t, Extrapolation extrapolation = Extrapolation::refuse) const {
+    const Segment s = locate(t, extrapolation);
     return canonical(so3::exp(s.phi) * keys_[s.index]);
   }
 
   /// The angular velocity (rad/s) of B relative to A at time t, in B coordinates — what a
   /// gyroscope fixed in B reads: the left-form tangent rate, q(t + dt) ≈ Exp(ω·dt) ⊗ q(t).
   /// Throws as rotation().
-  [[nodiscard]] Vector3<T> angular_velocity(const T& t) const {
-    const Segment s = locate(t);
+  [[nodiscard]] Vector3<T> angular_velocity(const T& t, Extrapolation extrapolation = Extrapolation::refuse) const {
+    const Segment s = locate(t, extrapolation);
     return so3::left_jacobian(s.phi) * s.phi_dot;
   }
 
   /// The angular acceleration (rad/s²) of B relative to A at time t, in B coordinates (the
   /// derivative of angular_velocity; the same in A coordinates, turned). Continuous, also at the
   /// keys. Throws as rotation().
-  [[nodiscard]] Vector3<T> angular_acceleration(const T& t) const {
-    const Segment s = locate(t);
+  [[nodiscard]] Vector3<T> angular_acceleration(const T& t, Extrapolation extrapolation = Extrapolation::refuse) const {
+    const Segment s = locate(t, extrapolation);
     return so3::left_jacobian(s.phi) * s.phi_ddot + nonlinear_term(s.phi, s.phi_dot);
   }
 
@@ -102,9 +104,9 @@ class QuaternionSpline {
            so3::detail::theta_minus_sin_over_cube(x) * phi_dot.cross(c);
   }
 
-  [[nodiscard]] Segment locate(const T& t) const {
+  [[nodiscard]] Segment locate(const T& t, Extrapolation extrapolation) const {
     detail::require_finite("spline time", t);
-    if (t < times_.front() || t > times_.back()) {
+    if (extrapolation == Extrapolation::refuse && (t < times_.front() || t > times_.back())) {
       ::quatframe::detail::raise(ErrorCode::out_of_range, "time " + detail::str(t) + " is outside the spline's keys [" +
                                                               detail::str(times_.front()) + ", " +
                                                               detail::str(times_.back()) + "]");
@@ -114,7 +116,7 @@ class QuaternionSpline {
     i = i == 0 ? 0 : i - 1;
     i = std::min(i, times_.size() - 2);
     const T h = times_[i + 1] - times_[i];
-    const T u = (t - times_[i]) / h;  // in [0, 1]
+    const T u = (t - times_[i]) / h;  // in [0, 1] but when extrapolating
     const Vector3<T>& d = delta_[i];
     const Vector3<T>& a = start_tangent_[i];
     const Vector3<T>& b = end_tangent_[i];

@@ -1,0 +1,69 @@
+// quatframe Python bindings: numpy array helpers shared by the binding files. Nothing here knows
+// a rotation convention; each caller says which layout an array has.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cstddef>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+namespace quatframe::python {
+
+namespace py = pybind11;
+
+/// A C-contiguous array of T: a C-contiguous T input is taken as it is (no copy); any other
+/// layout, dtype or a nested sequence is converted once.
+template <typename T>
+using CArray = py::array_t<T, py::array::c_style | py::array::forcecast>;
+
+/// numpy's own spelling of an array's shape, e.g. "(3,)" or "(2, 2, 4)".
+inline std::string shape_text(const py::array& a) { return py::repr(a.attr("shape")).cast<std::string>(); }
+
+/// A new C-contiguous array of T with the given shape, for a kernel to write into.
+template <typename T>
+CArray<T> empty_array(const std::vector<py::ssize_t>& shape) {
+  return CArray<T>(shape);
+}
+
+/// A stack of 3 × 3 matrices: shape (3, 3) (single) or (N, 3, 3), C-contiguous double.
+struct MatrixStack {
+  CArray<double> array;
+  std::size_t n = 0;
+  bool single = false;
+};
+
+/// The matrices of `obj`, or ValueError with scipy's wording for another shape.
+inline MatrixStack matrix_stack(const py::object& obj) {
+  MatrixStack m{CArray<double>::ensure(obj)};
+  if (!m.array) throw py::value_error("Expected `matrix` to be an array of numbers.");
+  const CArray<double>& a = m.array;
+  if (a.ndim() == 2 && a.shape(0) == 3 && a.shape(1) == 3) {
+    m.single = true;
+    m.n = 1;
+  } else if (a.ndim() == 3 && a.shape(1) == 3 && a.shape(2) == 3) {
+    m.n = static_cast<std::size_t>(a.shape(0));
+  } else {
+    throw py::value_error("Expected `matrix` to have shape (3, 3) or (N, 3, 3), got " + shape_text(a));
+  }
+  return m;
+}
+
+/// Raises ValueError naming `what` and the row if any element of the n·width values is NaN or
+/// infinite.
+template <typename T>
+void require_finite_rows(const T* data, std::size_t rows, std::size_t width, const char* what) {
+  for (std::size_t i = 0; i < rows; ++i) {
+    for (std::size_t k = 0; k < width; ++k) {
+      const T v = data[i * width + k];
+      if (!(v - v == T(0))) {
+        throw py::value_error(std::string("Found a NaN or an infinity in ") + what + " (row " + std::to_string(i) +
+                              ", value " + std::to_string(k) + ").");
+      }
+    }
+  }
+}
+
+}  // namespace quatframe::python

@@ -1,0 +1,612 @@
+// quatframe Python bindings: the compiled half of quatframe.scipy.Rotation, scipy 1.10's
+// Rotation on quatframe's kernels. scipy's conventions, not the seed's: a Rotation holds ACTIVE
+// quaternions, scalar LAST (x, y, z, w) — the rotation that turns a vector, R(q)·v — and
+// upper-case Euler sequences are intrinsic. In quatframe's words: scipy's q is the conjugate of
+// the frame rotation ^A_B q of the frame that rotation turns A into, and R(q) = ^B_A M.
+// The parts that are numpy indexing or random sampling are in quatframe/scipy.py.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <quatframe/batch.hpp>
+#include <quatframe/quatframe.hpp>
+
+#include "arrays.hpp"
+
+namespace quatframe::python {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::size_t kChunk = 256;  // quaternions reordered per kernel call (on the stack)
+
+/// Stacks of N active quaternions, scalar last, unit to rounding; `single` as scipy's flag.
+class ScipyRotation {
+ public:
+  ScipyRotation() = default;
+  ScipyRotation(std::vector<double> xyzw, bool single) : xyzw_(std::move(xyzw)), single_(single) {}
+
+  [[nodiscard]] std::size_t size() const { return xyzw_.size() / 4; }
+  [[nodiscard]] bool single() const { return single_; }
+  [[nodiscard]] const double* data() const { return xyzw_.data(); }
+  [[nodiscard]] double* data() { return xyzw_.data(); }
+  [[nodiscard]] std::vector<double>& storage() { return xyzw_; }
+  [[nodiscard]] const std::vector<double>& storage() const { return xyzw_; }
+
+ private:
+  std::vector<double> xyzw_;
+  bool single_ = true;
+};
+
+/// Runs kernel(wxyz, first, count) over the stack in chunks of quaternions reordered to
+/// (w, x, y, z), conjugated when `conjugate` (the frame rotation ^A_B q of quatframe's kernels).
+template <typename Kernel>
+void for_wxyz_chunks(const ScipyRotation& r, bool conjugate, Kernel&& kernel) {
+  std::array<double, 4 * kChunk> wxyz{};
+  const double s = conjugate ? -1.0 : 1.0;
+  const double* q = r.data();
+  for (std::size_t first = 0; first < r.size(); first += kChunk) {
+    const std::size_t count = std::min(kChunk, r.size() - first);
+    for (std::size_t i = 0; i < count; ++i) {
+      const double* p = q + 4 * (first + i);
+      wxyz[4 * i] = p[3];
+      wxyz[4 * i + 1] = s * p[0];
+      wxyz[4 * i + 2] = s * p[1];
+      wxyz[4 * i + 3] = s * p[2];
+    }
+    kernel(wxyz.data(), first, count);
+  }
+}
+
+/// Stores n quaternions given as (w, x, y, z), conjugated when `conjugate`, as scipy's (x, y, z, w).
+void store_from_wxyz(const double* wxyz, double* xyzw, std::size_t n, bool conjugate) {
+  const double s = conjugate ? -1.0 : 1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    xyzw[4 * i] = s * wxyz[4 * i + 1];
+    xyzw[4 * i + 1] = s * wxyz[4 * i + 2];
+    xyzw[4 * i + 2] = s * wxyz[4 * i + 3];
+    xyzw[4 * i + 3] = wxyz[4 * i];
+  }
+}
+
+/// Writes q as scipy's (x, y, z, w).
+void put_xyzw(double* out, const Quaternion<double>& q) {
+  out[0] = q.x();
+  out[1] = q.y();
+  out[2] = q.z();
+  out[3] = q.w();
+}
+
+/// (N, …) or (…) as scipy shapes its results: the leading N only for a stack.
+std::vector<py::ssize_t> result_shape(const ScipyRotation& r, std::initializer_list<py::ssize_t> tail) {
+  std::vector<py::ssize_t> shape;
+  if (!r.single()) shape.push_back(static_cast<py::ssize_t>(r.size()));
+  for (const py::ssize_t extent : tail) shape.push_back(extent);  // (insert: a GCC 12 false warning)
+  return shape;
+}
+
+/// The leading count of a (width,) or (N, width) array, or -1 when the shape is neither.
+py::ssize_t rows_of(const py::array& a, py::ssize_t width, bool& single) {
+  if (a.ndim() == 1 && a.shape(0) == width) {
+    single = true;
+    return 1;
+  }
+  if (a.ndim() == 2 && a.shape(1) == width) {
+    single = false;
+    return a.shape(0);
+  }
+  return -1;
+}
+
+// ---------------------------------------------------------------- construction
+
+ScipyRotation from_quat(const py::object& quat, bool normalize) {
+  const auto a = CArray<double>::ensure(quat);
+  if (!a) throw py::value_error("Expected `quat` to be an array of numbers.");
+  bool single = false;
+  const py::ssize_t n = rows_of(a, 4, single);
+  if (n < 0) throw py::value_error("Expected `quat` to have shape (4,) or (N x 4), got " + shape_text(a) + ".");
+  const auto count = static_cast<std::size_t>(n);
+  std::vector<double> xyzw(a.data(), a.data() + 4 * count);
+  {
+    const py::gil_scoped_release release;
+    for (std::size_t i = 0; i < count; ++i) {
+      double* q = xyzw.data() + 4 * i;
+      const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (!std::isfinite(norm)) {
+        throw py::value_error("Found a NaN or an infinity in `quat` (quaternion " + std::to_string(i) + ").");
+      }
+      if (norm == 0.0) throw py::value_error("Found zero norm quaternions in `quat`.");
+      if (normalize) {
+        for (int k = 0; k < 4; ++k) q[k] /= norm;
+      }
+    }
+  }
+  return {std::move(xyzw), single};
+}
+
+ScipyRotation from_matrix(const py::object& matrix) {
+  const MatrixStack stack = matrix_stack(matrix);
+  const CArray<double>& a = stack.array;
+  const std::size_t n = stack.n;
+  const bool single = stack.single;
+  require_finite_rows(a.data(), n, 9, "`matrix`");
+  std::vector<double> xyzw(4 * n);
+  {
+    const py::gil_scoped_release release;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* m = a.data() + 9 * i;
+      Matrix3<double> rows;
+      rows << m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8];
+      // R(q) = rows: Shepperd's branch on the largest of the trace and the diagonal, then
+      // normalised, as scipy 1.10 does for any matrix (orthonormal or not).
+      const Quaternion<double> q = quaternion_from_matrix_unchecked(rows).normalized();
+      if (!std::isfinite(q.w()))
+        throw py::value_error("Found a zero matrix in `matrix` (matrix " + std::to_string(i) + ").");
+      put_xyzw(xyzw.data() + 4 * i, q);
+    }
+  }
+  return {std::move(xyzw), single};
+}
+
+/// From a rotation vector or MRP: `kind` is scipy's parameter name for the messages.
+template <typename Convert>
+ScipyRotation from_vectors(const py::object& vectors, const char* kind, Convert&& to_frame_quaternion) {
+  const auto a = CArray<double>::ensure(vectors);
+  if (!a) throw py::value_error(std::string("Expected `") + kind + "` to be an array of numbers.");
+  bool single = false;
+  const py::ssize_t n = rows_of(a, 3, single);
+  if (n < 0) {
+    throw py::value_error(std::string("Expected `") + kind + "` to have shape (3,) or (N, 3), got " + shape_text(a));
+  }
+  const auto count = static_cast<std::size_t>(n);
+  require_finite_rows(a.data(), count, 3, (std::string("`") + kind + "`").c_str());
+  std::vector<double> xyzw(4 * count);
+  {
+    const py::gil_scoped_release release;
+    for (std::size_t i = 0; i < count; ++i) {
+      const double* v = a.data() + 3 * i;
+      // quatframe's forms are frame rotations (B = A turned by the vector): scipy's active
+      // quaternion is their conjugate.
+      const Quaternion<double> q_A_B = to_frame_quaternion(Vector3<double>(v[0], v[1], v[2]));
+      put_xyzw(xyzw.data() + 4 * i, q_A_B.conjugate());
+    }
+  }
+  return {std::move(xyzw), single};
+}
+
+/// Checks scipy's rules for a sequence of `count` (1 to 3 when 0) axes; true when intrinsic.
+bool check_sequence(const std::string& seq, std::size_t count) {
+  if (count == 3 && seq.size() != 3) throw py::value_error("Expected 3 axes, got " + seq + ".");
+  if (seq.empty() || seq.size() > 3) {
+    throw py::value_error("Expected axis specification to be a non-empty string of upto 3 characters, got " + seq);
+  }
+  const bool lower = std::all_of(seq.begin(), seq.end(), [](char c) { return c == 'x' || c == 'y' || c == 'z'; });
+  const bool upper = std::all_of(seq.begin(), seq.end(), [](char c) { return c == 'X' || c == 'Y' || c == 'Z'; });
+  if (!lower && !upper) {
+    throw py::value_error("Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got " + seq);
+  }
+  for (std::size_t i = 1; i < seq.size(); ++i) {
+    if (seq[i] == seq[i - 1]) throw py::value_error("Expected consecutive axes to be different, got " + seq);
+  }
+  return upper;
+}
+
+ScipyRotation from_euler(const std::string& seq, const py::object& angles_in, bool degrees) {
+  const bool intrinsic = check_sequence(seq, 0);
+  const auto axes = static_cast<py::ssize_t>(seq.size());
+  const auto a = CArray<double>::ensure(angles_in);
+  if (!a) throw py::value_error("Expected `angles` to be an array of numbers.");
+  bool single = false;
+  py::ssize_t n = -1;
+  if (axes == 1) {
+    if (a.ndim() == 0) {
+      single = true;
+      n = 1;
+    } else if (a.ndim() == 1 || (a.ndim() == 2 && a.shape(1) == 1)) {
+      n = a.shape(0);
+    } else {
+      throw py::value_error("Expected `angles` parameter to have shape (N, 1), got " + shape_text(a) + ".");
+    }
+  } else {
+    n = rows_of(a, axes, single);
+    if (n < 0) {
+      throw py::value_error(
+          "Expected `angles` to be at most 2-dimensional with width equal to number of axes specified, got " +
+          shape_text(a) + " for shape");
+    }
+  }
+  const auto count = static_cast<std::size_t>(n);
+  const auto width = static_cast<std::size_t>(axes);
+  require_finite_rows(a.data(), count, width, "`angles`");
+  const double scale = degrees ? kPi / 180.0 : 1.0;
+  std::vector<double> xyzw(4 * count);
+  const py::gil_scoped_release release;
+  if (axes == 3) {
+    // quatframe's Euler angles give the frame rotation whose ^B_A M = R(first) R(second) R(third)
+    // (intrinsic) — scipy's matrix — so scipy's quaternion is its conjugate.
+    const EulerSequence sequence = EulerSequence::parse(seq);
+    const EulerFrame frame = intrinsic ? EulerFrame::intrinsic : EulerFrame::extrinsic;
+    std::array<double, 3 * kChunk> radians{};
+    std::array<double, 4 * kChunk> wxyz{};
+    for (std::size_t first = 0; first < count; first += kChunk) {
+      const std::size_t m = std::min(kChunk, count - first);
+      for (std::size_t k = 0; k < 3 * m; ++k) radians[k] = a.data()[3 * first + k] * scale;
+      quaternions_from_euler(radians.data(), wxyz.data(), m, sequence, frame);
+      store_from_wxyz(wxyz.data(), xyzw.data() + 4 * first, m, true);
+    }
+    return {std::move(xyzw), single};
+  }
+  // One or two axes: the product of the elementary active turns, in the order of the matrices.
+  for (std::size_t i = 0; i < count; ++i) {
+    Quaternion<double> q = Quaternion<double>::identity();
+    for (std::size_t k = 0; k < width; ++k) {
+      const double half = 0.5 * a.data()[width * i + k] * scale;
+      Vector3<double> axis = Vector3<double>::Zero();
+      axis(static_cast<Eigen::Index>(std::tolower(seq[k]) - 'x')) = std::sin(half);
+      const Quaternion<double> turn(std::cos(half), axis);
+      q = intrinsic ? q * turn : turn * q;
+    }
+    put_xyzw(xyzw.data() + 4 * i, q);
+  }
+  return {std::move(xyzw), single};
+}
+
+// ---------------------------------------------------------------- representations
+
+py::array as_quat(const ScipyRotation& r) {
+  auto out = empty_array<double>(result_shape(r, {4}));
+  std::copy(r.storage().begin(), r.storage().end(), out.mutable_data());
+  return std::move(out);
+}
+
+py::array as_matrix(const ScipyRotation& r) {
+  auto out = empty_array<double>(result_shape(r, {3, 3}));
+  double* m = out.mutable_data();
+  const py::gil_scoped_release release;
+  // R(q) of the active quaternion: quatframe's matrix of a quaternion is the same formula.
+  for_wxyz_chunks(r, false, [m](const double* wxyz, std::size_t first, std::size_t count) {
+    matrices_from_quaternions(wxyz, m + 9 * first, count);
+  });
+  return std::move(out);
+}
+
+template <typename Convert>
+py::array as_vectors(const ScipyRotation& r, Convert&& from_frame_quaternion) {
+  auto out = empty_array<double>(result_shape(r, {3}));
+  double* v = out.mutable_data();
+  const py::gil_scoped_release release;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    // scipy's sign: the quaternion with w ≥ 0 (kept as stored at w = 0, so that a half turn keeps
+    // the axis sign it was given); quatframe's functions take the frame quaternion, its conjugate.
+    const double* p = r.data() + 4 * i;
+    const double s = p[3] < 0 ? -1.0 : 1.0;
+    const Quaternion<double> q_A_B(s * p[3], -s * p[0], -s * p[1], -s * p[2]);
+    Vector3<double> e = from_frame_quaternion(q_A_B);
+    if (q_A_B.w() == 0.0 && e.dot(Vector3<double>(s * p[0], s * p[1], s * p[2])) < 0) e = -e;
+    v[3 * i] = e.x();
+    v[3 * i + 1] = e.y();
+    v[3 * i + 2] = e.z();
+  }
+  return std::move(out);
+}
+
+py::array as_euler(const ScipyRotation& r, const std::string& seq, bool degrees) {
+  const bool intrinsic = check_sequence(seq, 3);
+  const EulerSequence sequence = EulerSequence::parse(seq);
+  const EulerFrame frame = intrinsic ? EulerFrame::intrinsic : EulerFrame::extrinsic;
+  auto out = empty_array<double>(result_shape(r, {3}));
+  double* angles = out.mutable_data();
+  bool any_lock = false;
+  {
+    const py::gil_scoped_release release;
+    std::array<bool, kChunk> lock{};
+    for_wxyz_chunks(r, true, [&](const double* wxyz, std::size_t first, std::size_t count) {
+      euler_from_quaternions(wxyz, angles + 3 * first, count, sequence, frame, lock.data());
+      any_lock = any_lock ||
+                 std::any_of(lock.begin(), lock.begin() + static_cast<std::ptrdiff_t>(count), [](bool b) { return b; });
+    });
+    if (degrees) {
+      for (std::size_t k = 0; k < 3 * r.size(); ++k) angles[k] *= 180.0 / kPi;
+    }
+  }
+  if (any_lock) {
+    // scipy's warning class and first words; quatframe's angles at a lock still rebuild the
+    // rotation, and the third is zeroed only at the lock to rounding.
+    if (PyErr_WarnEx(PyExc_UserWarning,
+                     "Gimbal lock detected: the first and third angles are not uniquely determined "
+                     "(quatframe returns angles that still rebuild the rotation).",
+                     1) != 0) {
+      throw py::error_already_set();
+    }
+  }
+  return std::move(out);
+}
+
+// ---------------------------------------------------------------- operations
+
+ScipyRotation compose(const ScipyRotation& p, const ScipyRotation& q) {
+  const std::size_t np = p.size();
+  const std::size_t nq = q.size();
+  if (np != nq && np != 1 && nq != 1) {
+    throw py::value_error("Expected equal number of rotations in both or a single rotation in either object, got " +
+                          std::to_string(np) + " rotations in first and " + std::to_string(nq) +
+                          " rotations in second object.");
+  }
+  const std::size_t n = std::max(np, nq);
+  std::vector<double> xyzw(4 * n);
+  {
+    const py::gil_scoped_release release;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* a = p.data() + 4 * (np == 1 ? 0 : i);
+      const double* b = q.data() + 4 * (nq == 1 ? 0 : i);
+      // scipy's p * q applies q first: the Hamilton product p ⊗ q of the active quaternions.
+      // Normalised, as scipy does, so that repeated products stay unit.
+      const Quaternion<double> c =
+          (Quaternion<double>(a[3], a[0], a[1], a[2]) * Quaternion<double>(b[3], b[0], b[1], b[2])).normalized();
+      put_xyzw(xyzw.data() + 4 * i, c);
+    }
+  }
+  return {std::move(xyzw), p.single() && q.single()};
+}
+
+ScipyRotation inverse(const ScipyRotation& r) {
+  // scipy negates the scalar part (−q*, the same inverse rotation), and so does the drop-in,
+  // so that as_quat() of an inverse is scipy's to the bit.
+  std::vector<double> xyzw = r.storage();
+  for (std::size_t i = 0; i < r.size(); ++i) xyzw[4 * i + 3] = -xyzw[4 * i + 3];
+  return {std::move(xyzw), r.single()};
+}
+
+py::object magnitude(const ScipyRotation& r) {
+  auto angle = [&r](std::size_t i) {
+    const double* q = r.data() + 4 * i;
+    return 2.0 * std::atan2(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]), std::abs(q[3]));
+  };
+  if (r.single()) return py::float_(angle(0));
+  auto out = empty_array<double>({static_cast<py::ssize_t>(r.size())});
+  for (std::size_t i = 0; i < r.size(); ++i) out.mutable_data()[i] = angle(i);
+  return std::move(out);
+}
+
+py::array apply(const ScipyRotation& r, const py::object& vectors, bool inverse_rotation) {
+  const auto v = CArray<double>::ensure(vectors);
+  if (!v) throw py::value_error("Expected `vectors` to be an array of numbers.");
+  bool single_vector = false;
+  const py::ssize_t nv = rows_of(v, 3, single_vector);
+  if (nv < 0) throw py::value_error("Expected input of shape (3,) or (P, 3), got " + shape_text(v) + ".");
+  const auto n_vectors = static_cast<std::size_t>(nv);
+  const std::size_t n_rotations = r.size();
+  if (n_vectors != 1 && n_rotations != 1 && n_vectors != n_rotations) {
+    throw py::value_error(
+        "Expected equal numbers of rotations and vectors , or a single rotation, or a single vector, got " +
+        std::to_string(n_rotations) + " rotations and " + std::to_string(n_vectors) + " vectors.");
+  }
+  require_finite_rows(v.data(), n_vectors, 3, "`vectors`");
+  const std::size_t n = std::max(n_vectors, n_rotations);
+  std::vector<py::ssize_t> shape;
+  if (!(r.single() && single_vector)) shape.push_back(static_cast<py::ssize_t>(n));
+  shape.push_back(3);
+  auto out = empty_array<double>(shape);
+  double* o = out.mutable_data();
+  const double* in = v.data();
+  const double s = inverse_rotation ? -1.0 : 1.0;
+  const py::gil_scoped_release release;
+  if (n_rotations == 1) {
+    // One rotation, many vectors: the batch kernel through R(q), computed once.
+    const double* q = r.data();
+    transform_vectors(Quaternion<double>(q[3], s * q[0], s * q[1], s * q[2]), in, o, n_vectors);
+    return std::move(out);
+  }
+  if (n_vectors == n_rotations) {
+    // A rotation per vector: the batch kernel q ⊗ v ⊗ q*, on chunks reordered to (w, x, y, z).
+    for_wxyz_chunks(r, inverse_rotation, [in, o](const double* wxyz, std::size_t first, std::size_t count) {
+      transform_vectors(wxyz, in + 3 * first, o + 3 * first, count);
+    });
+    return std::move(out);
+  }
+  const Vector3<double> x(in[0], in[1], in[2]);  // one vector, many rotations
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* q = r.data() + 4 * i;
+    const Vector3<double> y = transform(Quaternion<double>(q[3], s * q[0], s * q[1], s * q[2]), x);
+    o[3 * i] = y.x();
+    o[3 * i + 1] = y.y();
+    o[3 * i + 2] = y.z();
+  }
+  return std::move(out);
+}
+
+ScipyRotation mean(const ScipyRotation& r, const py::object& weights_in) {
+  if (r.single()) throw py::type_error("Single rotation has no len().");
+  std::vector<double> weights(r.size(), 1.0);
+  if (!weights_in.is_none()) {
+    const auto w = CArray<double>::ensure(weights_in);
+    if (!w) throw py::value_error("Expected `weights` to be an array of numbers.");
+    if (w.ndim() != 1)
+      throw py::value_error("Expected `weights` to be 1 dimensional, got shape " + shape_text(w) + ".");
+    if (static_cast<std::size_t>(w.shape(0)) != r.size()) {
+      throw py::value_error("Expected `weights` to have number of values equal to number of rotations, got " +
+                            std::to_string(w.shape(0)) + " values and " + std::to_string(r.size()) + " rotations.");
+    }
+    for (py::ssize_t i = 0; i < w.shape(0); ++i) {
+      if (w.data()[i] < 0) throw py::value_error("`weights` must be non-negative.");
+    }
+    weights.assign(w.data(), w.data() + w.shape(0));
+  }
+  ChordalMean<double> sum;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const double* q = r.data() + 4 * i;
+    sum.add(Quaternion<double>(q[3], q[0], q[1], q[2]), weights[i]);
+  }
+  const Quaternion<double> m = sum.mean();  // the principal eigenvector of Σ w q qᵀ, sign w ≥ 0
+  return {{m.x(), m.y(), m.z(), m.w()}, true};
+}
+
+/// scipy's align_vectors(a, b): the active rotation C with a ≈ C·b, i.e. quatframe's frame
+/// rotation carrying "b" coordinates onto "a" coordinates (align_directions(b, a)), whose
+/// quaternion is also the active quaternion of C.
+py::tuple align_vectors(const py::object& a_in, const py::object& b_in, const py::object& weights_in,
+                        bool return_sensitivity) {
+  const auto a = CArray<double>::ensure(a_in);
+  const auto b = CArray<double>::ensure(b_in);
+  if (!a || !b) throw py::value_error("Expected inputs `a` and `b` to be arrays of numbers.");
+  if (a.ndim() != 2 || a.shape(1) != 3)
+    throw py::value_error("Expected input `a` to have shape (N, 3), got " + shape_text(a));
+  if (b.ndim() != 2 || b.shape(1) != 3)
+    throw py::value_error("Expected input `b` to have shape (N, 3), got " + shape_text(b));
+  if (a.shape(0) != b.shape(0)) {
+    throw py::value_error("Expected inputs `a` and `b` to have same shapes, got " + shape_text(a) + " and " +
+                          shape_text(b) + " respectively.");
+  }
+  const auto n = static_cast<std::size_t>(a.shape(0));
+  std::vector<double> weights(n, 1.0);
+  if (!weights_in.is_none()) {
+    const auto w = CArray<double>::ensure(weights_in);
+    if (!w) throw py::value_error("Expected `weights` to be an array of numbers.");
+    if (w.ndim() != 1)
+      throw py::value_error("Expected `weights` to be 1 dimensional, got shape " + shape_text(w) + ".");
+    if (static_cast<std::size_t>(w.shape(0)) != n) {
+      throw py::value_error("Expected `weights` to have number of values equal to number of input vectors, got " +
+                            std::to_string(w.shape(0)) + " values and " + std::to_string(n) + " vectors.");
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (w.data()[i] < 0) throw py::value_error("`weights` may not contain negative values");
+    }
+    weights.assign(w.data(), w.data() + n);
+  }
+  std::vector<Vector3<double>> in_b(n);
+  std::vector<Vector3<double>> in_a(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    in_b[i] = Vector3<double>(b.data()[3 * i], b.data()[3 * i + 1], b.data()[3 * i + 2]);
+    in_a[i] = Vector3<double>(a.data()[3 * i], a.data()[3 * i + 1], a.data()[3 * i + 2]);
+  }
+  const Alignment<double> fit = align_directions(in_b, in_a, weights);
+  if (!fit.unique) {
+    if (PyErr_WarnEx(PyExc_UserWarning,
+                     "Optimal rotation is not uniquely or poorly defined for the given sets of vectors "
+                     "(quatframe returns the minimal rotation between their common line).",
+                     1) != 0) {
+      throw py::error_already_set();
+    }
+  }
+  const Quaternion<double>& q = fit.rotation;
+  ScipyRotation rotation({q.x(), q.y(), q.z(), q.w()}, true);
+  if (!return_sensitivity) return py::make_tuple(rotation, fit.rssd);
+  double mean_weight = 0;
+  for (const double w : weights) mean_weight += w / static_cast<double>(n);
+  auto sensitivity = empty_array<double>({3, 3});
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      sensitivity.mutable_data()[3 * i + j] =
+          fit.covariance ? mean_weight * (*fit.covariance)(i, j) : std::numeric_limits<double>::infinity();
+    }
+  }
+  return py::make_tuple(rotation, fit.rssd, sensitivity);
+}
+
+}  // namespace
+
+void bind_scipy_rotation(py::module_& m) {
+  py::class_<ScipyRotation> cls(m, "Rotation", R"doc(
+scipy 1.10's Rotation on quatframe's kernels: a single rotation or a stack of N. scipy's
+conventions throughout: quaternions are ACTIVE (the rotation that turns a vector, R(q)·v) and
+SCALAR LAST (x, y, z, w); matrices are R with apply(v) = R·v; Euler sequences in upper case are
+intrinsic, in lower case extrinsic. See docs/python.md for where quatframe differs on purpose.)doc");
+  cls.def(py::init([](const py::object& quat, bool normalize, bool /*copy*/) { return from_quat(quat, normalize); }),
+          py::arg("quat"), py::arg("normalize") = true, py::arg("copy") = true,
+          "Rotation(quat): active quaternions, scalar last, shape (4,) or (N, 4); normalised unless normalize=False.")
+      .def_property_readonly("single", &ScipyRotation::single, "Whether this is a single rotation (not a stack).")
+      .def("__len__",
+           [](const ScipyRotation& r) {
+             if (r.single()) throw py::type_error("Single rotation has no len().");
+             return r.size();
+           })
+      .def("__bool__", [](const ScipyRotation&) { return true; })
+      .def_static(
+          "from_quat", [](const py::object& quat) { return from_quat(quat, true); }, py::arg("quat"),
+          "From active quaternions, scalar last (x, y, z, w), shape (4,) or (N, 4); normalised.")
+      .def_static("from_matrix", &from_matrix, py::arg("matrix"),
+                  "From matrices R (apply(v) = R·v), shape (3, 3) or (N, 3, 3); a non-orthonormal matrix gives "
+                  "the rotation of its Shepperd branch, normalised, as in scipy 1.10.")
+      .def_static(
+          "from_rotvec",
+          [](const py::object& v, bool degrees) {
+            const double scale = degrees ? kPi / 180.0 : 1.0;
+            return from_vectors(v, "rot_vec", [scale](const Vector3<double>& r) {
+              return quaternion_from_rotation_vector(Vector3<double>(r * scale));
+            });
+          },
+          py::arg("rotvec"), py::arg("degrees") = false,
+          "From rotation vectors (angle · unit axis, radians, turning vectors), shape (3,) or (N, 3).")
+      .def_static(
+          "from_mrp",
+          [](const py::object& v) {
+            return from_vectors(v, "mrp", [](const Vector3<double>& p) {
+              // scipy keeps the sign of ((1 − |p|²), 2p)/(1 + |p|²): w < 0 for the shadow set |p| > 1.
+              const Quaternion<double> q = quaternion_from_mrp(p);
+              return (q.w() < 0) == (p.squaredNorm() > 1.0) ? q : Quaternion<double>(-q.w(), -q.x(), -q.y(), -q.z());
+            });
+          },
+          py::arg("mrp"), "From modified Rodrigues parameters tan(θ/4) · axis, shape (3,) or (N, 3).")
+      .def_static("from_euler", &from_euler, py::arg("seq"), py::arg("angles"), py::arg("degrees") = false,
+                  "From Euler angles in the order of `seq` (1 to 3 axes; upper case intrinsic, lower case extrinsic).")
+      .def("as_quat", &as_quat, "Active quaternions, scalar last (x, y, z, w): shape (4,) or (N, 4).")
+      .def("as_matrix", &as_matrix, "Matrices R with apply(v) = R·v: shape (3, 3) or (N, 3, 3).")
+      .def(
+          "as_rotvec",
+          [](const ScipyRotation& r, bool degrees) {
+            const double scale = degrees ? 180.0 / kPi : 1.0;
+            return as_vectors(r, [scale](const Quaternion<double>& q) {
+              return Vector3<double>(rotation_vector_from_quaternion(q) * scale);
+            });
+          },
+          py::arg("degrees") = false, "Rotation vectors, angle in [0, π] times the unit axis: shape (3,) or (N, 3).")
+      .def(
+          "as_mrp",
+          [](const ScipyRotation& r) {
+            return as_vectors(r, [](const Quaternion<double>& q) { return mrp_from_quaternion(q); });
+          },
+          "Modified Rodrigues parameters of norm ≤ 1: shape (3,) or (N, 3).")
+      .def("as_euler", &as_euler, py::arg("seq"), py::arg("degrees") = false,
+           "Euler angles for a 3-axis `seq` (upper case intrinsic, lower case extrinsic); a UserWarning at a gimbal "
+           "lock.")
+      .def("__mul__", &compose, py::arg("other"), "p * q: q applied first, then p.")
+      .def("inv", &inverse, "The inverse rotations.")
+      .def("magnitude", &magnitude, "The angles of the rotations, in [0, π] radians.")
+      .def("apply", &apply, py::arg("vectors"), py::arg("inverse") = false,
+           "R·v for vectors of shape (3,) or (P, 3) (R⁻¹·v with inverse=True).")
+      .def("mean", &mean, py::arg("weights") = py::none(), "The chordal L2 mean of the stack (weights ≥ 0).")
+      .def_static("align_vectors", &align_vectors, py::arg("a"), py::arg("b"), py::arg("weights") = py::none(),
+                  py::arg("return_sensitivity") = false,
+                  "The rotation C with a ≈ C·b (least squares, weights ≥ 0), the root of the weighted sum of squared "
+                  "residuals, and with return_sensitivity its sensitivity matrix.")
+      .def_static(
+          "_from_xyzw",
+          [](const CArray<double>& xyzw, bool single) {
+            return ScipyRotation(std::vector<double>(xyzw.data(), xyzw.data() + xyzw.size()), single);
+          },
+          py::arg("xyzw"), py::arg("single"), "Internal: unit quaternions (x, y, z, w) taken as they are.")
+      .def(
+          "_view",
+          [](const py::object& self) {
+            auto& r = self.cast<ScipyRotation&>();
+            const auto n = static_cast<py::ssize_t>(r.size());
+            return py::array_t<double>({n, py::ssize_t{4}}, {py::ssize_t{32}, py::ssize_t{8}}, r.data(), self);
+          },
+          "Internal: the (N, 4) storage itself, writeable, for numpy indexing.");
+  cls.def(py::pickle([](const ScipyRotation& r) { return py::make_tuple(as_quat(r), r.single()); },
+                     [](const py::tuple& state) {
+                       const auto q = CArray<double>::ensure(state[0]);
+                       return ScipyRotation(std::vector<double>(q.data(), q.data() + q.size()), state[1].cast<bool>());
+                     }));
+}
+
+}  // namespace quatframe::python
