@@ -6,14 +6,19 @@ file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 
 function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  # From WORK_DIR: python -c puts the current directory first on sys.path.
+  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
   endif()
   set(last_output "${out}" PARENT_SCOPE)
 endfunction()
 
-set(check "import quatframe, quatframe.scipy, numpy; r = quatframe.FrameRotation.from_axis_angle([0, 0, 1], 1.0, to='B', from_='A'); print(quatframe.__file__)")
+# (Lines, not semicolons: a semicolon would split the CMake argument.)
+set(check "import quatframe, quatframe.scipy
+r = quatframe.FrameRotation.from_axis_angle([0, 0, 1], 1.0, to='B', from_='A')
+assert abs(quatframe.scipy.Rotation.from_quat([0, 0, 0.6, 0.8]).as_matrix()[0, 1] + 0.96) < 1e-15
+print(quatframe.__file__)")
 
 # 1. A prefix, reached through PYTHONPATH.
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --component python --prefix ${WORK_DIR}/prefix)
