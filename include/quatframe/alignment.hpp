@@ -94,12 +94,16 @@ template <typename T>
   T total = T(0);
   for (std::size_t i = 0; i < n; ++i) {
     const T w = weights.empty() ? T(1) : weights[i];
-    const std::string where = " of pair " + std::to_string(i + 1);
-    detail::require_finite(("direction in A" + where).c_str(), a_in_A[i].x(), a_in_A[i].y(), a_in_A[i].z());
-    detail::require_finite(("direction in B" + where).c_str(), b_in_B[i].x(), b_in_B[i].y(), b_in_B[i].z());
+    // The pair's name is built only for a message (here, once per pair, it would cost more than
+    // the fit).
+    const auto where = [i] { return " of pair " + std::to_string(i + 1); };
+    if (!(detail::all_finite(a_in_A[i]) && detail::all_finite(b_in_B[i]))) {
+      detail::require_finite(("direction in A" + where()).c_str(), a_in_A[i].x(), a_in_A[i].y(), a_in_A[i].z());
+      detail::require_finite(("direction in B" + where()).c_str(), b_in_B[i].x(), b_in_B[i].y(), b_in_B[i].z());
+    }
     if (!detail::is_finite(w) || w < T(0)) {
       ::quatframe::detail::raise(ErrorCode::bad_weight,
-                                 "weight" + where + " is " + detail::str(w) + ", not a finite number ≥ 0");
+                                 "weight" + where() + " is " + detail::str(w) + ", not a finite number ≥ 0");
     }
     attitude_profile += w * b_in_B[i] * a_in_A[i].transpose();
     total += w;

@@ -36,12 +36,45 @@ class ChordalMean {
   void add(const Quaternion<T>& q, const T& weight = T(1), const T& tol = default_tolerance<T>()) {
     check_unit_quaternion(q, tol);
     if (!detail::is_finite(weight) || weight < T(0)) {
-      ::quatframe::detail::raise(ErrorCode::bad_weight, "weight " + detail::str(weight) + " is not a finite number ≥ 0");
+      ::quatframe::detail::raise(ErrorCode::bad_weight,
+                                 "weight " + detail::str(weight) + " is not a finite number ≥ 0");
     }
     const Vector4<T> v = q.normalized().wxyz();
     sum_ += weight * (v * v.transpose());
     total_ += weight;
     ++count_;
+  }
+
+  /// Adds n rotations at once: q_wxyz holds 4n numbers, scalar first; weights n numbers, or
+  /// null for all 1. The same sum as n add() calls (up to the order of the additions), formed
+  /// by a matrix product. Validates every row first and throws as add() does, naming the row,
+  /// changing nothing.
+  void add_all(const T* q_wxyz, const T* weights, std::size_t n, const T& tol = default_tolerance<T>()) {
+    using std::sqrt;
+    using Rows = Eigen::Matrix<T, Eigen::Dynamic, 4, Eigen::RowMajor>;
+    const Eigen::Map<const Rows> q(q_wxyz, static_cast<Eigen::Index>(n), 4);
+    Eigen::Matrix<T, Eigen::Dynamic, 1> scale(static_cast<Eigen::Index>(n));  // √w / |q|
+    T total = T(0);
+    for (Eigen::Index i = 0; i < q.rows(); ++i) {
+      const T w = weights == nullptr ? T(1) : weights[i];
+      const Quaternion<T> qi(q(i, 0), q(i, 1), q(i, 2), q(i, 3));
+      if (const std::optional<ErrorCode> problem = unit_quaternion_problem(qi, tol)) {
+        ::quatframe::detail::raise(*problem, "rotation " + std::to_string(i) + ": quaternion " + detail::str(qi.w()) +
+                                                 " " + detail::str(qi.x()) + " " + detail::str(qi.y()) + " " +
+                                                 detail::str(qi.z()) + " is not a unit quaternion within " +
+                                                 detail::str(tol));
+      }
+      if (!detail::is_finite(w) || w < T(0)) {
+        ::quatframe::detail::raise(ErrorCode::bad_weight, "rotation " + std::to_string(i) + ": weight " +
+                                                              detail::str(w) + " is not a finite number ≥ 0");
+      }
+      scale(i) = sqrt(w) / q.row(i).norm();
+      total += w;
+    }
+    const Rows scaled = scale.asDiagonal() * q;
+    sum_.noalias() += scaled.transpose() * scaled;  // Σ wᵢ qᵢqᵢᵀ of the normalised qᵢ
+    total_ += total;
+    count_ += n;
   }
 
   [[nodiscard]] std::size_t count() const { return count_; }
@@ -54,13 +87,15 @@ class ChordalMean {
   [[nodiscard]] Quaternion<T> mean() const {
     using std::abs;
     if (count_ == 0) ::quatframe::detail::raise(ErrorCode::too_few, "no rotations to average");
-    if (!(total_ > T(0))) ::quatframe::detail::raise(ErrorCode::too_few, "the weights of the rotations to average sum to 0");
+    if (!(total_ > T(0)))
+      ::quatframe::detail::raise(ErrorCode::too_few, "the weights of the rotations to average sum to 0");
     const Eigen::SelfAdjointEigenSolver<Matrix4> solver(sum_ / total_);
     const auto& values = solver.eigenvalues();  // ascending
     const T gap = values(3) - values(2);
     if (gap <= T(16) * Eigen::NumTraits<T>::epsilon() * abs(values(3))) {
-      ::quatframe::detail::raise(ErrorCode::singular, "the mean rotation is not unique: the two largest eigenvalues of Σ w q qᵀ are " +
-                                           detail::str(values(3)) + " and " + detail::str(values(2)));
+      ::quatframe::detail::raise(ErrorCode::singular,
+                                 "the mean rotation is not unique: the two largest eigenvalues of Σ w q qᵀ are " +
+                                     detail::str(values(3)) + " and " + detail::str(values(2)));
     }
     return canonical(Quaternion<T>::from_wxyz(solver.eigenvectors().col(3)).normalized());
   }
@@ -76,10 +111,10 @@ class ChordalMean {
 /// weights and rotations differ in number.
 template <typename T>
 [[nodiscard]] Quaternion<T> chordal_mean(const std::vector<Quaternion<T>>& qs, const std::vector<T>& weights = {},
-                           const T& tol = default_tolerance<T>()) {
+                                         const T& tol = default_tolerance<T>()) {
   if (!weights.empty() && weights.size() != qs.size()) {
-    ::quatframe::detail::raise(ErrorCode::too_few, std::to_string(weights.size()) + " weights for " + std::to_string(qs.size()) +
-                                        " rotations");
+    ::quatframe::detail::raise(ErrorCode::too_few, std::to_string(weights.size()) + " weights for " +
+                                                       std::to_string(qs.size()) + " rotations");
   }
   ChordalMean<T> acc;
   for (std::size_t i = 0; i < qs.size(); ++i) acc.add(qs[i], weights.empty() ? T(1) : weights[i], tol);
@@ -89,9 +124,9 @@ template <typename T>
 /// The result of geodesic_mean.
 template <typename T>
 struct GeodesicMean {
-  Quaternion<T> mean;  ///< the Karcher mean, canonical sign
-  int iterations = 0;  ///< Gauss–Newton steps taken
-  T last_step = T(0);  ///< the angle (rad) of the last step
+  Quaternion<T> mean;      ///< the Karcher mean, canonical sign
+  int iterations = 0;      ///< Gauss–Newton steps taken
+  T last_step = T(0);      ///< the angle (rad) of the last step
   bool converged = false;  ///< last_step fell below the step tolerance within max_iterations
 };
 
@@ -102,8 +137,8 @@ struct GeodesicMean {
 /// wider the iteration may stop at a local minimum. Throws as chordal_mean.
 template <typename T>
 [[nodiscard]] GeodesicMean<T> geodesic_mean(const std::vector<Quaternion<T>>& qs, const std::vector<T>& weights = {},
-                              int max_iterations = 100, T step_tolerance = T(-1),
-                              const T& tol = default_tolerance<T>()) {
+                                            int max_iterations = 100, T step_tolerance = T(-1),
+                                            const T& tol = default_tolerance<T>()) {
   if (step_tolerance < T(0)) step_tolerance = T(8) * Eigen::NumTraits<T>::epsilon() * T(EIGEN_PI);
   GeodesicMean<T> result;
   result.mean = chordal_mean(qs, weights, tol);  // validates everything

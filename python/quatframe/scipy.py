@@ -82,12 +82,6 @@ def _setitem(self: Rotation, indexer: Any, value: Rotation) -> None:
     self._view()[indexer] = value.as_quat()
 
 
-def _mul(self: Rotation, other: Any) -> Rotation:
-    if not isinstance(other, Rotation):
-        return NotImplemented
-    return _compose(self, other)
-
-
 def _scalar_parts(l: np.ndarray, p: np.ndarray, r: np.ndarray) -> np.ndarray:
     """|w| of l_i ⊗ p_k ⊗ r_j for active quaternions (x, y, z, w): shape (len(p), len(l), len(r))."""
     ls, lv = l[:, 3], l[:, :3]
@@ -207,8 +201,6 @@ Rotation.create_group = classmethod(_create_group)
 Rotation.__getitem__ = _getitem
 Rotation.__setitem__ = _setitem
 Rotation.reduce = _reduce
-_compose = Rotation.__mul__
-Rotation.__mul__ = _mul
 
 
 class Slerp:

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,18 @@ using CArray = py::array_t<T, py::array::c_style | py::array::forcecast>;
 
 /// numpy's own spelling of an array's shape, e.g. "(3,)" or "(2, 2, 4)".
 inline std::string shape_text(const py::array& a) { return py::repr(a.attr("shape")).cast<std::string>(); }
+
+/// Releases the GIL for the life of the object when a loop has `n` ≥ 1024 elements, so that other
+/// threads run meanwhile; below that, releasing and taking it back costs more than the loop.
+class GilRelease {
+ public:
+  explicit GilRelease(std::size_t n) {
+    if (n >= 1024) release_.emplace();
+  }
+
+ private:
+  std::optional<py::gil_scoped_release> release_;
+};
 
 /// A new C-contiguous array of T with the given shape, for a kernel to write into.
 template <typename T>

@@ -63,7 +63,7 @@ std::vector<py::ssize_t> shape_for(std::size_t n, bool single, std::initializer_
 /// ValueError that names `what` and the row (only when there is more than one).
 template <typename F>
 void each_row(std::size_t n, bool single, const char* what, F&& f) {
-  const py::gil_scoped_release release;
+  const GilRelease release(n);
   for (std::size_t i = 0; i < n; ++i) {
     try {
       f(i);
@@ -135,7 +135,7 @@ py::array matrices_of(const py::object& q_in) {
   const Rows<T> q = rows<T>(q_in, 4, "q_wxyz");
   auto out = CArray<T>(shape_for(q.n, q.single, {3, 3}));
   T* o = out.mutable_data();
-  const py::gil_scoped_release release;
+  const GilRelease release(q.n);
   matrices_from_quaternions(q.array.data(), o, q.n);  // the batch kernel: ^A_B M of each ^A_B q
   return std::move(out);
 }
@@ -164,7 +164,7 @@ py::array quaternions_of_euler(const py::object& angles_in, const std::string& s
   require_finite_rows(a.array.data(), a.n, 3, "`angles`");
   auto out = CArray<T>(shape_for(a.n, a.single, {4}));
   T* o = out.mutable_data();
-  const py::gil_scoped_release release;
+  const GilRelease release(a.n);
   quaternions_from_euler(a.array.data(), o, a.n, sequence, f);
   return std::move(out);
 }
@@ -179,7 +179,7 @@ py::tuple euler_of(const py::object& q_in, const std::string& seq, const std::st
   T* o = out.mutable_data();
   bool* l = lock.mutable_data();
   {
-    const py::gil_scoped_release release;
+    const GilRelease release(q.n);
     euler_from_quaternions(q.array.data(), o, q.n, sequence, f, l, static_cast<T>(lock_tolerance));
   }
   return py::make_tuple(out, lock);
@@ -312,7 +312,7 @@ py::array compose_of(const py::object& a_in, const py::object& b_in) {
   const std::size_t n = std::max(a.n, b.n);
   auto out = CArray<T>(shape_for(n, a.single && b.single, {4}));
   T* o = out.mutable_data();
-  const py::gil_scoped_release release;
+  const GilRelease release(n);
   if (a.n == b.n) {
     compose_rotations(a.array.data(), b.array.data(), o, n);  // the batch kernel
   } else {
@@ -336,7 +336,7 @@ py::array transform_of(const py::object& q_in, const py::object& v_in) {
   const std::size_t n = std::max(q.n, v.n);
   auto out = CArray<T>(shape_for(n, q.single && v.single, {3}));
   T* o = out.mutable_data();
-  const py::gil_scoped_release release;
+  const GilRelease release(n);
   if (q.n == 1) {
     transform_vectors(quat_at(q.row(0)), v.array.data(), o, n);  // through M(q), computed once
   } else if (q.n == v.n) {
@@ -385,7 +385,7 @@ py::array mean_of(const py::object& q_in, const py::object& w_in, bool geodesic)
   const auto w = weight_list(w_in, q.n);
   Quaternion<double> m;
   {
-    const py::gil_scoped_release release;
+    const GilRelease release(q.n);
     m = geodesic ? geodesic_mean(qs, w).mean : chordal_mean(qs, w);
   }
   auto out = CArray<double>(std::vector<py::ssize_t>{4});

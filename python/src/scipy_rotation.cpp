@@ -50,7 +50,7 @@ class ScipyRotation {
 /// (w, x, y, z), conjugated when `conjugate` (the frame rotation ^A_B q of quatframe's kernels).
 template <typename Kernel>
 void for_wxyz_chunks(const ScipyRotation& r, bool conjugate, Kernel&& kernel) {
-  std::array<double, 4 * kChunk> wxyz{};
+  std::array<double, 4 * kChunk> wxyz;  // NOLINT(cppcoreguidelines-pro-type-member-init): written before read
   const double s = conjugate ? -1.0 : 1.0;
   const double* q = r.data();
   for (std::size_t first = 0; first < r.size(); first += kChunk) {
@@ -117,7 +117,7 @@ ScipyRotation from_quat(const py::object& quat, bool normalize) {
   const auto count = static_cast<std::size_t>(n);
   std::vector<double> xyzw(a.data(), a.data() + 4 * count);
   {
-    const py::gil_scoped_release release;
+    const GilRelease release(count);
     for (std::size_t i = 0; i < count; ++i) {
       double* q = xyzw.data() + 4 * i;
       const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
@@ -138,20 +138,29 @@ ScipyRotation from_matrix(const py::object& matrix) {
   const CArray<double>& a = stack.array;
   const std::size_t n = stack.n;
   const bool single = stack.single;
-  require_finite_rows(a.data(), n, 9, "`matrix`");
   std::vector<double> xyzw(4 * n);
-  {
-    const py::gil_scoped_release release;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double* m = a.data() + 9 * i;
-      Matrix3<double> rows;
-      rows << m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8];
-      // R(q) = rows: Shepperd's branch on the largest of the trace and the diagonal, then
-      // normalised, as scipy 1.10 does for any matrix (orthonormal or not).
-      const Quaternion<double> q = quaternion_from_matrix_unchecked(rows).normalized();
-      if (!std::isfinite(q.w()))
-        throw py::value_error("Found a zero matrix in `matrix` (matrix " + std::to_string(i) + ").");
-      put_xyzw(xyzw.data() + 4 * i, q);
+  const GilRelease release(n);
+  // R(q) = m: the batch kernel's Shepperd branch on the largest of the trace and the diagonal,
+  // then normalised, as scipy 1.10 does for any matrix (orthonormal or not). Chunks are checked
+  // for NaN and infinity while they are in cache.
+  std::array<double, 4 * kChunk> wxyz;  // NOLINT(cppcoreguidelines-pro-type-member-init): written before read
+  for (std::size_t first = 0; first < n; first += kChunk) {
+    const std::size_t count = std::min(kChunk, n - first);
+    const double* m = a.data() + 9 * first;
+    for (std::size_t k = 0; k < 9 * count; ++k) {
+      if (!std::isfinite(m[k])) {
+        throw py::value_error("Found a NaN or an infinity in `matrix` (matrix " + std::to_string(first + k / 9) + ").");
+      }
+    }
+    quaternions_from_matrices(m, wxyz.data(), count);
+    for (std::size_t i = 0; i < count; ++i) {
+      const double* q = wxyz.data() + 4 * i;
+      const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      double* out = xyzw.data() + 4 * (first + i);
+      out[0] = q[1] / norm;
+      out[1] = q[2] / norm;
+      out[2] = q[3] / norm;
+      out[3] = q[0] / norm;
     }
   }
   return {std::move(xyzw), single};
@@ -171,7 +180,7 @@ ScipyRotation from_vectors(const py::object& vectors, const char* kind, Convert&
   require_finite_rows(a.data(), count, 3, (std::string("`") + kind + "`").c_str());
   std::vector<double> xyzw(4 * count);
   {
-    const py::gil_scoped_release release;
+    const GilRelease release(count);
     for (std::size_t i = 0; i < count; ++i) {
       const double* v = a.data() + 3 * i;
       // quatframe's forms are frame rotations (B = A turned by the vector): scipy's active
@@ -229,14 +238,14 @@ ScipyRotation from_euler(const std::string& seq, const py::object& angles_in, bo
   require_finite_rows(a.data(), count, width, "`angles`");
   const double scale = degrees ? kPi / 180.0 : 1.0;
   std::vector<double> xyzw(4 * count);
-  const py::gil_scoped_release release;
+  const GilRelease release(count);
   if (axes == 3) {
     // quatframe's Euler angles give the frame rotation whose ^B_A M = R(first) R(second) R(third)
     // (intrinsic) — scipy's matrix — so scipy's quaternion is its conjugate.
     const EulerSequence sequence = EulerSequence::parse(seq);
     const EulerFrame frame = intrinsic ? EulerFrame::intrinsic : EulerFrame::extrinsic;
-    std::array<double, 3 * kChunk> radians{};
-    std::array<double, 4 * kChunk> wxyz{};
+    std::array<double, 3 * kChunk> radians;  // NOLINT(cppcoreguidelines-pro-type-member-init): written first
+    std::array<double, 4 * kChunk> wxyz;     // NOLINT(cppcoreguidelines-pro-type-member-init): written first
     for (std::size_t first = 0; first < count; first += kChunk) {
       const std::size_t m = std::min(kChunk, count - first);
       for (std::size_t k = 0; k < 3 * m; ++k) radians[k] = a.data()[3 * first + k] * scale;
@@ -269,9 +278,17 @@ py::array as_quat(const ScipyRotation& r) {
 }
 
 py::array as_matrix(const ScipyRotation& r) {
+  if (r.single()) {
+    // One rotation, the most frequent call: no shape vector, no chunk.
+    py::array_t<double> one(std::array<py::ssize_t, 2>{3, 3});
+    const double* q = r.data();
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(one.mutable_data()) =
+        matrix_from_quaternion(Quaternion<double>(q[3], q[0], q[1], q[2]));
+    return std::move(one);
+  }
   auto out = empty_array<double>(result_shape(r, {3, 3}));
   double* m = out.mutable_data();
-  const py::gil_scoped_release release;
+  const GilRelease release(r.size());
   // R(q) of the active quaternion: quatframe's matrix of a quaternion is the same formula.
   for_wxyz_chunks(r, false, [m](const double* wxyz, std::size_t first, std::size_t count) {
     matrices_from_quaternions(wxyz, m + 9 * first, count);
@@ -283,7 +300,7 @@ template <typename Convert>
 py::array as_vectors(const ScipyRotation& r, Convert&& from_frame_quaternion) {
   auto out = empty_array<double>(result_shape(r, {3}));
   double* v = out.mutable_data();
-  const py::gil_scoped_release release;
+  const GilRelease release(r.size());
   for (std::size_t i = 0; i < r.size(); ++i) {
     // scipy's sign: the quaternion with w ≥ 0 (kept as stored at w = 0, so that a half turn keeps
     // the axis sign it was given); quatframe's functions take the frame quaternion, its conjugate.
@@ -307,8 +324,8 @@ py::array as_euler(const ScipyRotation& r, const std::string& seq, bool degrees)
   double* angles = out.mutable_data();
   bool any_lock = false;
   {
-    const py::gil_scoped_release release;
-    std::array<bool, kChunk> lock{};
+    const GilRelease release(r.size());
+    std::array<bool, kChunk> lock;  // NOLINT(cppcoreguidelines-pro-type-member-init): written first
     for_wxyz_chunks(r, true, [&](const double* wxyz, std::size_t first, std::size_t count) {
       euler_from_quaternions(wxyz, angles + 3 * first, count, sequence, frame, lock.data());
       any_lock = any_lock ||
@@ -344,7 +361,7 @@ ScipyRotation compose(const ScipyRotation& p, const ScipyRotation& q) {
   const std::size_t n = std::max(np, nq);
   std::vector<double> xyzw(4 * n);
   {
-    const py::gil_scoped_release release;
+    const GilRelease release(n);
     for (std::size_t i = 0; i < n; ++i) {
       const double* a = p.data() + 4 * (np == 1 ? 0 : i);
       const double* b = q.data() + 4 * (nq == 1 ? 0 : i);
@@ -399,7 +416,7 @@ py::array apply(const ScipyRotation& r, const py::object& vectors, bool inverse_
   double* o = out.mutable_data();
   const double* in = v.data();
   const double s = inverse_rotation ? -1.0 : 1.0;
-  const py::gil_scoped_release release;
+  const GilRelease release(n);
   if (n_rotations == 1) {
     // One rotation, many vectors: the batch kernel through R(q), computed once.
     const double* q = r.data();
@@ -442,9 +459,11 @@ ScipyRotation mean(const ScipyRotation& r, const py::object& weights_in) {
     weights.assign(w.data(), w.data() + w.shape(0));
   }
   ChordalMean<double> sum;
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    const double* q = r.data() + 4 * i;
-    sum.add(Quaternion<double>(q[3], q[0], q[1], q[2]), weights[i]);
+  {
+    const GilRelease release(r.size());
+    for_wxyz_chunks(r, false, [&sum, &weights](const double* wxyz, std::size_t first, std::size_t count) {
+      sum.add_all(wxyz, weights.data() + first, count);  // Σ w q qᵀ by a matrix product per chunk
+    });
   }
   const Quaternion<double> m = sum.mean();  // the principal eigenvector of Σ w q qᵀ, sign w ≥ 0
   return {{m.x(), m.y(), m.z(), m.w()}, true};
@@ -578,7 +597,7 @@ intrinsic, in lower case extrinsic. See docs/python.md for where quatframe diffe
       .def("as_euler", &as_euler, py::arg("seq"), py::arg("degrees") = false,
            "Euler angles for a 3-axis `seq` (upper case intrinsic, lower case extrinsic); a UserWarning at a gimbal "
            "lock.")
-      .def("__mul__", &compose, py::arg("other"), "p * q: q applied first, then p.")
+      .def("__mul__", &compose, py::is_operator(), "p * q: q applied first, then p (NotImplemented for a non-Rotation).")
       .def("inv", &inverse, "The inverse rotations.")
       .def("magnitude", &magnitude, "The angles of the rotations, in [0, π] radians.")
       .def("apply", &apply, py::arg("vectors"), py::arg("inverse") = false,
