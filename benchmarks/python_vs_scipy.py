@@ -101,6 +101,9 @@ single_ours = statistics.median(timeit.repeat(lambda: QR.from_quat(q0).as_matrix
                                               repeat=args.repeats)) / 20000
 print(f"| `Rotation.from_quat(q).as_matrix()`, one call | 1 | {fmt(single_scipy)} | {fmt(single_ours)} | "
       f"{single_scipy / single_ours:.1f} |")
+m_big = SR.random(1_000_000, random_state=1).as_matrix()
+copy = statistics.median(timeit.repeat(lambda: m_big.copy(), number=1, repeat=args.repeats)) / 1_000_000
+print(f"| copy of the (N, 3, 3) input, for scale (numpy) | 1e+06 | {fmt(copy)} | | |")
 print()
 big = rng.normal(size=(1_000_000, 4))
 ours_r, theirs_r = QR.from_quat(big), SR.from_quat(big)

@@ -2,6 +2,7 @@
 // independent references), in every layout.
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <type_traits>
@@ -64,8 +65,8 @@ TEST(Batch, OutOfCacheBatchesMatchTheScalarFunctions) {
     quatframe::transform_vectors(q, in.data(), out, count);
     std::vector<double> each(3 * count + 4);
     quatframe::transform_vectors(qs.data(), in.data(), each.data() + offset, count);
-    for (std::size_t i : {std::size_t(0), std::size_t(1), std::size_t(2), std::size_t(5), std::size_t(77777), count - 2,
-                          count - 1}) {
+    for (std::size_t i :
+         {std::size_t(0), std::size_t(1), std::size_t(2), std::size_t(5), std::size_t(77777), count - 2, count - 1}) {
       const V v(in[3 * i], in[3 * i + 1], in[3 * i + 2]);
       const V want = quatframe::transform(q, v);
       EXPECT_TRUE(qf_test::near_mat(V(out[3 * i], out[3 * i + 1], out[3 * i + 2]), want, 16 * eps * (1 + want.norm())))
@@ -121,7 +122,8 @@ TEST(Batch, PerVectorRotationsAndEuler) {
                                   same_as_scalar * (1 + V(in[3 * i], in[3 * i + 1], in[3 * i + 2]).norm())));
     const auto e = quatframe::euler_from_quaternion(q, seq, quatframe::EulerFrame::extrinsic);
     // Within an ulp or two: the batch's atan2 may be SLEEF's (1 ulp), the scalar's libm's (0.5).
-    EXPECT_TRUE(qf_test::near_mat(V(angles[3 * i], angles[3 * i + 1], angles[3 * i + 2]), e.angles, 4 * eps * double(EIGEN_PI)));
+    EXPECT_TRUE(qf_test::near_mat(V(angles[3 * i], angles[3 * i + 1], angles[3 * i + 2]), e.angles,
+                                  4 * eps * double(EIGEN_PI)));
     EXPECT_EQ(lock[i] != 0, e.gimbal_lock);
     EXPECT_TRUE(qf_test::same_rotation(Q(back[4 * i], back[4 * i + 1], back[4 * i + 2], back[4 * i + 3]), q, 8 * eps));
   }
@@ -150,7 +152,8 @@ void check_euler_batch() {
         for (int k = 0; k < 4; ++k) qs[4 * i + k] = q.wxyz()(k);
       }
       std::vector<char> lock(count);
-      quatframe::euler_from_quaternions(qs.data(), angles.data(), count, seq, frame, reinterpret_cast<bool*>(lock.data()));
+      quatframe::euler_from_quaternions(qs.data(), angles.data(), count, seq, frame,
+                                        reinterpret_cast<bool*>(lock.data()));
       for (std::size_t i = 0; i < count; ++i) {
         const QT q(qs[4 * i], qs[4 * i + 1], qs[4 * i + 2], qs[4 * i + 3]);
         const auto e = quatframe::euler_from_quaternion(q, seq, frame);
@@ -178,12 +181,14 @@ TEST(Batch, ComposeAndMatrixConversionsEqualTheScalarFunctions) {
   quatframe::matrices_from_quaternions(a.data(), m.data(), count);
   quatframe::quaternions_from_matrices(m.data(), back.data(), count);
   for (std::size_t i = 0; i < count; ++i) {
-    const Q qa(a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]), qb(b[4 * i], b[4 * i + 1], b[4 * i + 2], b[4 * i + 3]);
+    const Q qa(a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]),
+        qb(b[4 * i], b[4 * i + 1], b[4 * i + 2], b[4 * i + 3]);
     EXPECT_TRUE(qf_test::near_quat(Q(ab[4 * i], ab[4 * i + 1], ab[4 * i + 2], ab[4 * i + 3]), qa * qb, same_as_scalar));
     const quatframe::Matrix3<double> want = quatframe::matrix_from_quaternion(qa);
     for (std::size_t r = 0; r < 3; ++r) {
       for (std::size_t c = 0; c < 3; ++c) {
-        EXPECT_NEAR(m[9 * i + 3 * r + c], want(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)), same_as_scalar)
+        EXPECT_NEAR(m[9 * i + 3 * r + c], want(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)),
+                    same_as_scalar)
             << "row by row";
       }
     }
@@ -192,6 +197,58 @@ TEST(Batch, ComposeAndMatrixConversionsEqualTheScalarFunctions) {
   // in place: out may be a
   quatframe::compose_rotations(a.data(), b.data(), a.data(), count);
   EXPECT_EQ(a, ab);
+}
+
+// The batch conversion is the scalar function bit for bit in each of Shepperd's four branches, at
+// the ties between branches (90° about an axis: trace = one diagonal entry), for matrices that
+// are not rotations, and for NaN.
+template <typename T>
+void check_matrices_to_quaternions_bit_for_bit() {
+  using M3 = quatframe::Matrix3<T>;
+  std::vector<M3> cases;
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> any(-2, 2);
+  for (int i = 0; i < 200; ++i) {
+    cases.push_back(quatframe::matrix_from_quaternion(quatframe::random_rotation<T>(rng)));
+    M3 junk;
+    for (Eigen::Index k = 0; k < 9; ++k) junk(k) = static_cast<T>(any(rng));
+    cases.push_back(junk);
+  }
+  const T h = std::sqrt(T(0.5));
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const T angle : {T(0), T(EIGEN_PI / 2), T(EIGEN_PI), T(-EIGEN_PI / 2)}) {
+      quatframe::Vector3<T> n = quatframe::Vector3<T>::Zero();
+      n(axis) = T(1);
+      cases.push_back(quatframe::matrix_from_quaternion(quatframe::quaternion_from_axis_angle(n, angle)));
+    }
+    quatframe::Vector3<T> diagonal = quatframe::Vector3<T>::Constant(h);
+    diagonal(axis) = T(0);
+    cases.push_back(quatframe::matrix_from_quaternion(quatframe::Quaternion<T>(T(0), diagonal)));
+  }
+  cases.push_back(M3::Zero());
+  M3 nan = M3::Identity();
+  nan(1, 2) = std::numeric_limits<T>::quiet_NaN();
+  cases.push_back(nan);
+  std::vector<T> rows(9 * cases.size()), q(4 * cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(rows.data() + 9 * i) = cases[i];
+  }
+  quatframe::quaternions_from_matrices(rows.data(), q.data(), cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const quatframe::Vector4<T> want = quatframe::quaternion_from_matrix_unchecked(cases[i]).wxyz();
+    for (int k = 0; k < 4; ++k) {
+      const T got = q[4 * i + static_cast<std::size_t>(k)];
+      EXPECT_TRUE(std::memcmp(&got, &want(k), sizeof(T)) == 0 || (std::isnan(got) && std::isnan(want(k))))
+          << "case " << i << " component " << k << ": " << got << " vs " << want(k);
+    }
+  }
+}
+
+TEST(Batch, MatricesToQuaternionsAreTheScalarFunctionBitForBitDouble) {
+  check_matrices_to_quaternions_bit_for_bit<double>();
+}
+TEST(Batch, MatricesToQuaternionsAreTheScalarFunctionBitForBitFloat) {
+  check_matrices_to_quaternions_bit_for_bit<float>();
 }
 
 TEST(Batch, ComposeInFloatEqualsTheScalarProduct) {
@@ -208,7 +265,8 @@ TEST(Batch, ComposeInFloatEqualsTheScalarProduct) {
   quatframe::compose_rotations(a.data(), b.data(), ab.data(), count);
   const float tol = same_as_scalar > 0 ? 4 * std::numeric_limits<float>::epsilon() : 0.0f;
   for (std::size_t i = 0; i < count; ++i) {
-    const QF want = QF(a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]) * QF(b[4 * i], b[4 * i + 1], b[4 * i + 2], b[4 * i + 3]);
+    const QF want =
+        QF(a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]) * QF(b[4 * i], b[4 * i + 1], b[4 * i + 2], b[4 * i + 3]);
     for (int k = 0; k < 4; ++k) EXPECT_NEAR(ab[4 * i + k], want.wxyz()(k), tol) << i << " " << k;
   }
 }
@@ -239,7 +297,8 @@ TEST(Batch, EigenFormsColumnsRowsAndStridedBlocks) {
   const quatframe::MatrixX3<double> rows_in = in.transpose();
   quatframe::MatrixX3<double> rows_out(count, 3);
   quatframe::transform_rows(q, rows_in, rows_out);
-  for (Eigen::Index i = 0; i < count; ++i) EXPECT_TRUE(qf_test::near_mat(V(rows_out.row(i).transpose()), want(i), tol)) << i;
+  for (Eigen::Index i = 0; i < count; ++i)
+    EXPECT_TRUE(qf_test::near_mat(V(rows_out.row(i).transpose()), want(i), tol)) << i;
   // one quaternion per column
   quatframe::Matrix4X<double> qs(4, count);
   for (Eigen::Index i = 0; i < count; ++i) qs.col(i) = quatframe::random_rotation(rng).wxyz();
@@ -273,7 +332,8 @@ TEST(Batch, EigenFormsRejectSizesThatDiffer) {
   EXPECT_EQ(code_of([&] { quatframe::transform_columns(q, in, out); }), quatframe::ErrorCode::size_mismatch);
   EXPECT_TRUE(out.isZero()) << "nothing written";
   quatframe::MatrixX3<double> rows_out = quatframe::MatrixX3<double>::Zero(4, 3);
-  EXPECT_EQ(code_of([&] { quatframe::transform_rows(q, in.transpose(), rows_out); }), quatframe::ErrorCode::size_mismatch);
+  EXPECT_EQ(code_of([&] { quatframe::transform_rows(q, in.transpose(), rows_out); }),
+            quatframe::ErrorCode::size_mismatch);
   const quatframe::Matrix4X<double> qs = quatframe::Matrix4X<double>::Zero(4, 4);
   EXPECT_EQ(code_of([&] { quatframe::transform_columns(qs, in, out); }), quatframe::ErrorCode::size_mismatch);
   const Eigen::MatrixXd three_rows = Eigen::MatrixXd::Zero(3, 5);

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,21 +29,42 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kChunk = 256;  // quaternions reordered per kernel call (on the stack)
 
+/// Numbers on the heap, left uninitialised by the sized constructor: a stack of 1e6 rotations
+/// is written once by its kernel, not zeroed first (std::vector would write it twice).
+class Numbers {
+ public:
+  explicit Numbers(std::size_t n) : data_(new double[n]), size_(n) {}  // NOLINT: uninitialised on purpose
+  Numbers(const double* first, std::size_t n) : Numbers(n) { std::copy(first, first + n, data_.get()); }
+  Numbers(std::initializer_list<double> values) : Numbers(values.size()) {
+    std::copy(values.begin(), values.end(), data_.get());
+  }
+  Numbers(const Numbers& o) : Numbers(o.data(), o.size()) {}
+  Numbers(Numbers&&) noexcept = default;
+  Numbers& operator=(const Numbers& o) { return *this = Numbers(o); }
+  Numbers& operator=(Numbers&&) noexcept = default;
+  ~Numbers() = default;
+  [[nodiscard]] double* data() { return data_.get(); }
+  [[nodiscard]] const double* data() const { return data_.get(); }
+  [[nodiscard]] std::size_t size() const { return size_; }
+
+ private:
+  std::unique_ptr<double[]> data_;  // NOLINT(cppcoreguidelines-avoid-c-arrays): sized at run time
+  std::size_t size_;
+};
+
 /// Stacks of N active quaternions, scalar last, unit to rounding; `single` as scipy's flag.
 class ScipyRotation {
  public:
-  ScipyRotation() = default;
-  ScipyRotation(std::vector<double> xyzw, bool single) : xyzw_(std::move(xyzw)), single_(single) {}
+  ScipyRotation(Numbers xyzw, bool single) : xyzw_(std::move(xyzw)), single_(single) {}
 
   [[nodiscard]] std::size_t size() const { return xyzw_.size() / 4; }
   [[nodiscard]] bool single() const { return single_; }
   [[nodiscard]] const double* data() const { return xyzw_.data(); }
   [[nodiscard]] double* data() { return xyzw_.data(); }
-  [[nodiscard]] std::vector<double>& storage() { return xyzw_; }
-  [[nodiscard]] const std::vector<double>& storage() const { return xyzw_; }
+  [[nodiscard]] const Numbers& storage() const { return xyzw_; }
 
  private:
-  std::vector<double> xyzw_;
+  Numbers xyzw_;
   bool single_ = true;
 };
 
@@ -115,7 +137,7 @@ ScipyRotation from_quat(const py::object& quat, bool normalize) {
   const py::ssize_t n = rows_of(a, 4, single);
   if (n < 0) throw py::value_error("Expected `quat` to have shape (4,) or (N x 4), got " + shape_text(a) + ".");
   const auto count = static_cast<std::size_t>(n);
-  std::vector<double> xyzw(a.data(), a.data() + 4 * count);
+  Numbers xyzw(a.data(), 4 * count);
   {
     const GilRelease release(count);
     for (std::size_t i = 0; i < count; ++i) {
@@ -138,24 +160,22 @@ ScipyRotation from_matrix(const py::object& matrix) {
   const CArray<double>& a = stack.array;
   const std::size_t n = stack.n;
   const bool single = stack.single;
-  std::vector<double> xyzw(4 * n);
+  Numbers xyzw(4 * n);
   const GilRelease release(n);
   // R(q) = m: the batch kernel's Shepperd branch on the largest of the trace and the diagonal,
-  // then normalised, as scipy 1.10 does for any matrix (orthonormal or not). Chunks are checked
-  // for NaN and infinity while they are in cache.
+  // then normalised, as scipy 1.10 does for any matrix (orthonormal or not). Every entry of m
+  // enters the chosen branch, so a NaN or an infinity anywhere makes the norm non-finite: that
+  // is the check, at no extra pass.
   std::array<double, 4 * kChunk> wxyz;  // NOLINT(cppcoreguidelines-pro-type-member-init): written before read
   for (std::size_t first = 0; first < n; first += kChunk) {
     const std::size_t count = std::min(kChunk, n - first);
-    const double* m = a.data() + 9 * first;
-    for (std::size_t k = 0; k < 9 * count; ++k) {
-      if (!std::isfinite(m[k])) {
-        throw py::value_error("Found a NaN or an infinity in `matrix` (matrix " + std::to_string(first + k / 9) + ").");
-      }
-    }
-    quaternions_from_matrices(m, wxyz.data(), count);
+    quaternions_from_matrices(a.data() + 9 * first, wxyz.data(), count);
     for (std::size_t i = 0; i < count; ++i) {
       const double* q = wxyz.data() + 4 * i;
       const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (!std::isfinite(norm)) {
+        throw py::value_error("Found a NaN or an infinity in `matrix` (matrix " + std::to_string(first + i) + ").");
+      }
       double* out = xyzw.data() + 4 * (first + i);
       out[0] = q[1] / norm;
       out[1] = q[2] / norm;
@@ -178,7 +198,7 @@ ScipyRotation from_vectors(const py::object& vectors, const char* kind, Convert&
   }
   const auto count = static_cast<std::size_t>(n);
   require_finite_rows(a.data(), count, 3, (std::string("`") + kind + "`").c_str());
-  std::vector<double> xyzw(4 * count);
+  Numbers xyzw(4 * count);
   {
     const GilRelease release(count);
     for (std::size_t i = 0; i < count; ++i) {
@@ -237,7 +257,7 @@ ScipyRotation from_euler(const std::string& seq, const py::object& angles_in, bo
   const auto width = static_cast<std::size_t>(axes);
   require_finite_rows(a.data(), count, width, "`angles`");
   const double scale = degrees ? kPi / 180.0 : 1.0;
-  std::vector<double> xyzw(4 * count);
+  Numbers xyzw(4 * count);
   const GilRelease release(count);
   if (axes == 3) {
     // quatframe's Euler angles give the frame rotation whose ^B_A M = R(first) R(second) R(third)
@@ -273,7 +293,7 @@ ScipyRotation from_euler(const std::string& seq, const py::object& angles_in, bo
 
 py::array as_quat(const ScipyRotation& r) {
   auto out = empty_array<double>(result_shape(r, {4}));
-  std::copy(r.storage().begin(), r.storage().end(), out.mutable_data());
+  std::copy(r.data(), r.data() + 4 * r.size(), out.mutable_data());
   return std::move(out);
 }
 
@@ -359,7 +379,7 @@ ScipyRotation compose(const ScipyRotation& p, const ScipyRotation& q) {
                           " rotations in second object.");
   }
   const std::size_t n = std::max(np, nq);
-  std::vector<double> xyzw(4 * n);
+  Numbers xyzw(4 * n);
   {
     const GilRelease release(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -378,8 +398,8 @@ ScipyRotation compose(const ScipyRotation& p, const ScipyRotation& q) {
 ScipyRotation inverse(const ScipyRotation& r) {
   // scipy negates the scalar part (−q*, the same inverse rotation), and so does the drop-in,
   // so that as_quat() of an inverse is scipy's to the bit.
-  std::vector<double> xyzw = r.storage();
-  for (std::size_t i = 0; i < r.size(); ++i) xyzw[4 * i + 3] = -xyzw[4 * i + 3];
+  Numbers xyzw = r.storage();
+  for (std::size_t i = 0; i < r.size(); ++i) xyzw.data()[4 * i + 3] = -xyzw.data()[4 * i + 3];
   return {std::move(xyzw), r.single()};
 }
 
@@ -466,7 +486,7 @@ ScipyRotation mean(const ScipyRotation& r, const py::object& weights_in) {
     });
   }
   const Quaternion<double> m = sum.mean();  // the principal eigenvector of Σ w q qᵀ, sign w ≥ 0
-  return {{m.x(), m.y(), m.z(), m.w()}, true};
+  return {Numbers{m.x(), m.y(), m.z(), m.w()}, true};
 }
 
 /// scipy's align_vectors(a, b): the active rotation C with a ≈ C·b, i.e. quatframe's frame
@@ -517,7 +537,7 @@ py::tuple align_vectors(const py::object& a_in, const py::object& b_in, const py
     }
   }
   const Quaternion<double>& q = fit.rotation;
-  ScipyRotation rotation({q.x(), q.y(), q.z(), q.w()}, true);
+  ScipyRotation rotation(Numbers{q.x(), q.y(), q.z(), q.w()}, true);
   if (!return_sensitivity) return py::make_tuple(rotation, fit.rssd);
   double mean_weight = 0;
   for (const double w : weights) mean_weight += w / static_cast<double>(n);
@@ -597,7 +617,8 @@ intrinsic, in lower case extrinsic. See docs/python.md for where quatframe diffe
       .def("as_euler", &as_euler, py::arg("seq"), py::arg("degrees") = false,
            "Euler angles for a 3-axis `seq` (upper case intrinsic, lower case extrinsic); a UserWarning at a gimbal "
            "lock.")
-      .def("__mul__", &compose, py::is_operator(), "p * q: q applied first, then p (NotImplemented for a non-Rotation).")
+      .def("__mul__", &compose, py::is_operator(),
+           "p * q: q applied first, then p (NotImplemented for a non-Rotation).")
       .def("inv", &inverse, "The inverse rotations.")
       .def("magnitude", &magnitude, "The angles of the rotations, in [0, π] radians.")
       .def("apply", &apply, py::arg("vectors"), py::arg("inverse") = false,
@@ -610,7 +631,7 @@ intrinsic, in lower case extrinsic. See docs/python.md for where quatframe diffe
       .def_static(
           "_from_xyzw",
           [](const CArray<double>& xyzw, bool single) {
-            return ScipyRotation(std::vector<double>(xyzw.data(), xyzw.data() + xyzw.size()), single);
+            return ScipyRotation(Numbers(xyzw.data(), static_cast<std::size_t>(xyzw.size())), single);
           },
           py::arg("xyzw"), py::arg("single"), "Internal: unit quaternions (x, y, z, w) taken as they are.")
       .def(
@@ -624,7 +645,8 @@ intrinsic, in lower case extrinsic. See docs/python.md for where quatframe diffe
   cls.def(py::pickle([](const ScipyRotation& r) { return py::make_tuple(as_quat(r), r.single()); },
                      [](const py::tuple& state) {
                        const auto q = CArray<double>::ensure(state[0]);
-                       return ScipyRotation(std::vector<double>(q.data(), q.data() + q.size()), state[1].cast<bool>());
+                       return ScipyRotation(Numbers(q.data(), static_cast<std::size_t>(q.size())),
+                                            state[1].cast<bool>());
                      }));
 }
 

@@ -47,6 +47,15 @@ def test_dropin_names_the_bad_row():
         QR.from_quat(unit(5)).apply(v)
 
 
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_dropin_rejects_a_bad_entry_anywhere_in_a_matrix(bad):
+    for k in range(9):
+        m = np.tile(np.eye(3), (3, 1, 1))
+        m[1].flat[k] = bad
+        with pytest.raises(ValueError, match=r"NaN or an infinity in `matrix` \(matrix 1\)"):
+            QR.from_matrix(m)
+
+
 def test_dropin_exception_types_are_scipys():
     r = QR.from_quat(unit(3))
     for bad in (lambda m: m.from_quat([1, 2]), lambda m: m.from_matrix(np.eye(2)), lambda m: m.from_rotvec([1, 2]),
