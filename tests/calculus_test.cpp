@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <string>
 #include <vector>
@@ -168,6 +169,62 @@ TEST(Mean, StreamingAccumulatorEqualsTheBatch) {
     EXPECT_TRUE(same_rotation(acc.mean(), quatframe::chordal_mean(qs, w), 0));
   }
   EXPECT_EQ(acc.count(), 30u);
+}
+
+TEST(Mean, AddAllIsTheSameAsAddingOneByOne) {
+  for (const auto& c : reference()["mean"]) {
+    if (c["kind"] != "random weighted 30") continue;
+    const auto qs = quats(c["quats"]);
+    const auto w = numbers(c["weights"]);
+    std::vector<double> rows;
+    for (const Q& q : qs) {
+      for (int k = 0; k < 4; ++k) rows.push_back(q.wxyz()(k));
+    }
+    quatframe::ChordalMean<double> all;
+    all.add_all(rows.data(), w.data(), 10);  // in two parts, as a caller with chunks does
+    all.add_all(rows.data() + 40, w.data() + 10, qs.size() - 10);
+    EXPECT_EQ(all.count(), qs.size());
+    EXPECT_NEAR(all.total_weight(), std::accumulate(w.begin(), w.end(), 0.0), 1e-13);
+    EXPECT_TRUE(same_rotation(all.mean(), quat(c["mean"]), 1e-14));  // scipy's mean of these
+    // A bad row anywhere: the error names it, and nothing of the call is added.
+    rows[4 * 7 + 2] = std::nan("");
+    quatframe::ChordalMean<double> partial;
+    try {
+      partial.add_all(rows.data(), w.data(), qs.size());
+      ADD_FAILURE() << "a NaN row was accepted";
+    } catch (const quatframe::Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::non_finite);
+      EXPECT_NE(std::string(e.what()).find("rotation 7"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(partial.count(), 0u);
+    std::vector<double> negative = w;
+    negative[3] = -1;
+    EXPECT_EQ(code_of([&] { partial.add_all(rows.data(), negative.data(), 5); }), ErrorCode::bad_weight);
+    EXPECT_EQ(code_of([&] { (void)partial.mean(); }), ErrorCode::too_few);
+  }
+}
+
+TEST(So3Minus, OfARotationAndItselfIsExactlyZero) {
+  // y ⊗ x* written as (yw xw + yv·xv, xw yv − yw xv ∓ yv × xv): the vector part cancels term by
+  // term for y = x, where the component-wise product left about 1e-17 (scipy's spline tests ask
+  // for exactly 0 angular rate through constant keys).
+  std::mt19937_64 gen(41);
+  for (int i = 0; i < 1000; ++i) {
+    const Q x = quatframe::random_rotation<double>(gen);
+    for (const auto form : {so3::Perturbation::left, so3::Perturbation::right}) {
+      EXPECT_EQ(so3::minus(x, x, form), V::Zero());
+    }
+  }
+}
+
+TEST(Align, OnePairHasTheExactResidual) {
+  const V a(1, -1, 1), b(1, 1, -1);  // antiparallel in two coordinates, equal lengths
+  const auto fit = quatframe::align_directions<double>({a}, {b}, {4.0});
+  EXPECT_FALSE(fit.unique);
+  EXPECT_EQ(fit.rssd, 0.0);
+  EXPECT_TRUE(near_mat(quatframe::matrix_from_quaternion(fit.rotation) * a, b, 4 * eps));
+  const auto longer = quatframe::align_directions<double>({a}, {3.0 * b});
+  EXPECT_NEAR(longer.rssd, 2 * std::sqrt(3.0), 4 * eps * 3);  // |‖3b‖ − ‖a‖|
 }
 
 TEST(Mean, BadInputIsRejected) {

@@ -46,18 +46,16 @@ class ChordalMean {
   }
 
   /// Adds n rotations at once: q_wxyz holds 4n numbers, scalar first; weights n numbers, or
-  /// null for all 1. The same sum as n add() calls (up to the order of the additions), formed
-  /// by a matrix product. Validates every row first and throws as add() does, naming the row,
-  /// changing nothing.
+  /// null for all 1. The same sum as n add() calls, in one loop without a message built per row.
+  /// Validates every row and throws as add() does, naming the row, changing nothing.
   void add_all(const T* q_wxyz, const T* weights, std::size_t n, const T& tol = default_tolerance<T>()) {
     using std::sqrt;
-    using Rows = Eigen::Matrix<T, Eigen::Dynamic, 4, Eigen::RowMajor>;
-    const Eigen::Map<const Rows> q(q_wxyz, static_cast<Eigen::Index>(n), 4);
-    Eigen::Matrix<T, Eigen::Dynamic, 1> scale(static_cast<Eigen::Index>(n));  // √w / |q|
+    Matrix4 sum = Matrix4::Zero();  // added to sum_ only once every row has passed
     T total = T(0);
-    for (Eigen::Index i = 0; i < q.rows(); ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
       const T w = weights == nullptr ? T(1) : weights[i];
-      const Quaternion<T> qi(q(i, 0), q(i, 1), q(i, 2), q(i, 3));
+      const Eigen::Map<const Vector4<T>> row(q_wxyz + 4 * i);
+      const Quaternion<T> qi(row(0), row(1), row(2), row(3));
       if (const std::optional<ErrorCode> problem = unit_quaternion_problem(qi, tol)) {
         ::quatframe::detail::raise(*problem, "rotation " + std::to_string(i) + ": quaternion " + detail::str(qi.w()) +
                                                  " " + detail::str(qi.x()) + " " + detail::str(qi.y()) + " " +
@@ -68,11 +66,11 @@ class ChordalMean {
         ::quatframe::detail::raise(ErrorCode::bad_weight, "rotation " + std::to_string(i) + ": weight " +
                                                               detail::str(w) + " is not a finite number ≥ 0");
       }
-      scale(i) = sqrt(w) / q.row(i).norm();
+      const Vector4<T> v = (sqrt(w) / row.norm()) * row;  // √w times the normalised qᵢ
+      sum.noalias() += v * v.transpose();
       total += w;
     }
-    const Rows scaled = scale.asDiagonal() * q;
-    sum_.noalias() += scaled.transpose() * scaled;  // Σ wᵢ qᵢqᵢᵀ of the normalised qᵢ
+    sum_ += sum;
     total_ += total;
     count_ += n;
   }

@@ -482,7 +482,7 @@ ScipyRotation mean(const ScipyRotation& r, const py::object& weights_in) {
   {
     const GilRelease release(r.size());
     for_wxyz_chunks(r, false, [&sum, &weights](const double* wxyz, std::size_t first, std::size_t count) {
-      sum.add_all(wxyz, weights.data() + first, count);  // Σ w q qᵀ by a matrix product per chunk
+      sum.add_all(wxyz, weights.data() + first, count);  // Σ w q qᵀ, a chunk at a time
     });
   }
   const Quaternion<double> m = sum.mean();  // the principal eigenvector of Σ w q qᵀ, sign w ≥ 0

@@ -143,6 +143,9 @@ def test_slerp_and_spline_match_scipy():
     times = np.array([0, 0.7, 1.5, 3, 4.2])
     keys = random_quats(5) * [0.3, 0.3, 0.3, 1]
     t = np.linspace(0, 4.2, 57)
+    beyond = np.linspace(-0.6, 4.9, 23)  # the spline extrapolates its end cubics, as scipy's does
+    same_rotation(QSpline(times, QR.from_quat(keys))(beyond).as_quat(), SSpline(times, SR.from_quat(keys))(beyond).as_quat(),
+                  1e-10)
     same_rotation(QSlerp(times, QR.from_quat(keys))(t).as_quat(), SSlerp(times, SR.from_quat(keys))(t).as_quat(), 1e-15)
     ours, theirs = QSpline(times, QR.from_quat(keys)), SSpline(times, SR.from_quat(keys))
     same_rotation(ours(t).as_quat(), theirs(t).as_quat(), 1e-10)  # scipy iterates to 1e-9
