@@ -29,26 +29,38 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kChunk = 256;  // quaternions reordered per kernel call (on the stack)
 
-/// Numbers on the heap, left uninitialised by the sized constructor: a stack of 1e6 rotations
-/// is written once by its kernel, not zeroed first (std::vector would write it twice).
+/// Numbers left uninitialised by the sized constructor: a stack of 1e6 rotations is written once
+/// by its kernel, not zeroed first (std::vector would write it twice). One rotation's four
+/// numbers live inside the object, so that a single rotation costs no allocation of its own.
 class Numbers {
  public:
-  explicit Numbers(std::size_t n) : data_(new double[n]), size_(n) {}  // NOLINT: uninitialised on purpose
-  Numbers(const double* first, std::size_t n) : Numbers(n) { std::copy(first, first + n, data_.get()); }
+  explicit Numbers(std::size_t n) : size_(n) {
+    if (n > kInline) heap_.reset(new double[n]);  // NOLINT(cppcoreguidelines-owning-memory): uninitialised on purpose
+  }
+  Numbers(const double* first, std::size_t n) : Numbers(n) { std::copy(first, first + n, data()); }
   Numbers(std::initializer_list<double> values) : Numbers(values.size()) {
-    std::copy(values.begin(), values.end(), data_.get());
+    std::copy(values.begin(), values.end(), data());
   }
   Numbers(const Numbers& o) : Numbers(o.data(), o.size()) {}
-  Numbers(Numbers&&) noexcept = default;
+  Numbers(Numbers&& o) noexcept : heap_(std::move(o.heap_)), size_(o.size_) {
+    std::copy(o.inline_.begin(), o.inline_.end(), inline_.begin());
+  }
   Numbers& operator=(const Numbers& o) { return *this = Numbers(o); }
-  Numbers& operator=(Numbers&&) noexcept = default;
+  Numbers& operator=(Numbers&& o) noexcept {
+    heap_ = std::move(o.heap_);
+    size_ = o.size_;
+    inline_ = o.inline_;
+    return *this;
+  }
   ~Numbers() = default;
-  [[nodiscard]] double* data() { return data_.get(); }
-  [[nodiscard]] const double* data() const { return data_.get(); }
+  [[nodiscard]] double* data() { return heap_ ? heap_.get() : inline_.data(); }
+  [[nodiscard]] const double* data() const { return heap_ ? heap_.get() : inline_.data(); }
   [[nodiscard]] std::size_t size() const { return size_; }
 
  private:
-  std::unique_ptr<double[]> data_;  // NOLINT(cppcoreguidelines-avoid-c-arrays): sized at run time
+  static constexpr std::size_t kInline = 4;
+  std::array<double, kInline> inline_;  // NOLINT(cppcoreguidelines-pro-type-member-init): written before read
+  std::unique_ptr<double[]> heap_;      // NOLINT(cppcoreguidelines-avoid-c-arrays): sized at run time
   std::size_t size_;
 };
 
