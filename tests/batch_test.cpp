@@ -2,7 +2,6 @@
 // independent references), in every layout.
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <limits>
 #include <random>
 #include <type_traits>
@@ -238,7 +237,9 @@ void check_matrices_to_quaternions_bit_for_bit() {
     const quatframe::Vector4<T> want = quatframe::quaternion_from_matrix_unchecked(cases[i]).wxyz();
     for (int k = 0; k < 4; ++k) {
       const T got = q[4 * i + static_cast<std::size_t>(k)];
-      EXPECT_TRUE(std::memcmp(&got, &want(k), sizeof(T)) == 0 || (std::isnan(got) && std::isnan(want(k))))
+      // Bit for bit: equal values of equal sign (+0 and −0 differ), or NaN on both sides.
+      EXPECT_TRUE((got == want(k) && std::signbit(got) == std::signbit(want(k))) ||
+                  (std::isnan(got) && std::isnan(want(k))))
           << "case " << i << " component " << k << ": " << got << " vs " << want(k);
     }
   }
