@@ -237,62 +237,47 @@ py::tuple axis_angle_of(const py::object& q_in) {
   return py::make_tuple(axis, angle);
 }
 
-/// Between quatframe's frame quaternion (w, x, y, z) and a named convention's four numbers.
-py::array to_convention(const py::object& q_in, const std::string& convention) {
+/// The quaternion conventions by name (the tool's --convention): frame = ^A_B q scalar first,
+/// eigen = the active quaternion scalar first, scipy and ros = active scalar last, jpl = JPL.
+enum class Convention { frame, eigen, scipy, jpl };
+
+Convention convention_named(const std::string& name) {
+  if (name == "frame") return Convention::frame;
+  if (name == "eigen") return Convention::eigen;
+  if (name == "scipy" || name == "ros") return Convention::scipy;
+  if (name == "jpl") return Convention::jpl;
+  throw py::value_error("convention must be one of frame, eigen, scipy, ros, jpl; got '" + name + "'.");
+}
+
+/// From quatframe's frame quaternion ^A_B q (w, x, y, z) to a convention's four numbers.
+py::array to_convention(const py::object& q_in, const std::string& name) {
+  const Convention convention = convention_named(name);
   const Rows<double> q = rows<double>(q_in, 4, "q_wxyz");
   auto out = CArray<double>(shape_for(q.n, q.single, {4}));
   double* o = out.mutable_data();
-  int kind = 0;
-  if (convention == "frame")
-    kind = 0;
-  else if (convention == "eigen")
-    kind = 1;
-  else if (convention == "scipy" || convention == "ros")
-    kind = 2;
-  else if (convention == "jpl")
-    kind = 3;
-  else
-    throw py::value_error("convention must be one of frame, eigen, scipy, ros, jpl; got '" + convention + "'.");
   for (std::size_t i = 0; i < q.n; ++i) {
     const Quaternion<double> x = quat_at(q.row(i));
-    Vector4<double> v;
-    switch (kind) {
-      case 0:
-        v = x.wxyz();
-        break;
-      case 1:
-        v = active_from_frame(x).wxyz();
-        break;
-      case 2:
-        v = to_scipy_quat(x);
-        break;
-      default:
-        v = to_jpl(x);
-        break;
-    }
-    for (int k = 0; k < 4; ++k) o[4 * i + static_cast<std::size_t>(k)] = v(k);
+    const Vector4<double> v = convention == Convention::frame   ? x.wxyz()
+                              : convention == Convention::eigen ? active_from_frame(x).wxyz()
+                              : convention == Convention::scipy ? to_scipy_quat(x)
+                                                                : to_jpl(x);
+    Eigen::Map<Vector4<double>>(o + 4 * i) = v;
   }
   return std::move(out);
 }
 
-py::array from_convention(const py::object& v_in, const std::string& convention) {
+/// From a convention's four numbers to quatframe's frame quaternion ^A_B q (w, x, y, z).
+py::array from_convention(const py::object& v_in, const std::string& name) {
+  const Convention convention = convention_named(name);
   const Rows<double> v = rows<double>(v_in, 4, "quaternion");
   auto out = CArray<double>(shape_for(v.n, v.single, {4}));
   double* o = out.mutable_data();
   for (std::size_t i = 0; i < v.n; ++i) {
-    const double* p = v.row(i);
-    const Vector4<double> x(p[0], p[1], p[2], p[3]);
-    Quaternion<double> q;
-    if (convention == "frame")
-      q = Quaternion<double>::from_wxyz(x);
-    else if (convention == "eigen")
-      q = frame_from_active(Quaternion<double>::from_wxyz(x));
-    else if (convention == "scipy" || convention == "ros")
-      q = from_scipy_quat(x);
-    else if (convention == "jpl")
-      q = from_jpl(x);
-    else
-      throw py::value_error("convention must be one of frame, eigen, scipy, ros, jpl; got '" + convention + "'.");
+    const Vector4<double> x = Eigen::Map<const Vector4<double>>(v.row(i));
+    const Quaternion<double> q = convention == Convention::frame   ? Quaternion<double>::from_wxyz(x)
+                                 : convention == Convention::eigen ? frame_from_active(Quaternion<double>::from_wxyz(x))
+                                 : convention == Convention::scipy ? from_scipy_quat(x)
+                                                                   : from_jpl(x);
     put(o + 4 * i, q);
   }
   return std::move(out);

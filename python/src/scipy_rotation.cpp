@@ -416,9 +416,10 @@ ScipyRotation inverse(const ScipyRotation& r) {
 }
 
 py::object magnitude(const ScipyRotation& r) {
+  // The angle of the turn, in [0, π]: the library's axis–angle form (the sign of q does not matter).
   auto angle = [&r](std::size_t i) {
     const double* q = r.data() + 4 * i;
-    return 2.0 * std::atan2(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]), std::abs(q[3]));
+    return axis_angle_from_quaternion(Quaternion<double>(q[3], q[0], q[1], q[2])).angle;
   };
   if (r.single()) return py::float_(angle(0));
   auto out = empty_array<double>({static_cast<py::ssize_t>(r.size())});
