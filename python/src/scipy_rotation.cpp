@@ -15,6 +15,8 @@
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -564,6 +566,95 @@ py::tuple align_vectors(const py::object& a_in, const py::object& b_in, const py
   return py::make_tuple(rotation, fit.rssd, sensitivity);
 }
 
+// ---------------------------------------------------------------- the single-rotation fast path
+
+// `Rotation.from_quat(q).as_matrix()` on one rotation is the call scipy users make most, and at
+// that size pybind11's argument dispatch is a third of the time. These two entry points are plain
+// CPython functions: they take the one case that needs no conversion and no error (a float64
+// C-contiguous (4,) array of a finite, non-zero quaternion; a single rotation) and hand every
+// other call, unchanged, to the pybind11 function of the same name, which converts and raises.
+struct FastPath {
+  PyObject* from_quat = nullptr;  // the pybind11 static method, owned (lives as long as the module)
+  PyObject* as_matrix = nullptr;  // the pybind11 method, owned
+};
+FastPath& fast_path() {
+  static FastPath f;
+  return f;
+}
+
+/// Runs `body` and turns a C++ exception into a Python error (nullptr), as pybind11 would.
+template <typename Body>
+PyObject* guarded(Body&& body) noexcept {
+  try {
+    return body();
+  } catch (py::error_already_set& e) {
+    e.restore();
+  } catch (const std::bad_alloc&) {
+    PyErr_NoMemory();
+  } catch (const std::exception& e) {
+    PyErr_SetString(PyExc_RuntimeError, e.what());
+  }
+  return nullptr;
+}
+
+PyObject* fast_from_quat(PyObject* /*static*/, PyObject* quat) noexcept {
+  return guarded([quat]() -> PyObject* {
+    using Exact = py::array_t<double, py::array::c_style>;
+    if (Exact::check_(quat)) {
+      const auto a = py::reinterpret_borrow<Exact>(quat);
+      if (a.ndim() == 1 && a.shape(0) == 4) {
+        const double* q = a.data();
+        const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        if (std::isfinite(norm) && norm != 0.0) {
+          return py::cast(ScipyRotation(Numbers{q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm}, true))
+              .release()
+              .ptr();
+        }
+      }
+    }
+    return PyObject_CallOneArg(fast_path().from_quat, quat);
+  });
+}
+
+PyObject* fast_as_matrix(PyObject* self, PyObject* /*no arguments*/) noexcept {
+  return guarded([self]() -> PyObject* {
+    // CPython calls a method descriptor only on an instance of its class, so the cast holds.
+    const auto& r = py::handle(self).cast<const ScipyRotation&>();
+    if (!r.single()) return PyObject_CallOneArg(fast_path().as_matrix, self);
+    py::array_t<double> one(std::array<py::ssize_t, 2>{3, 3});
+    const double* q = r.data();
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(one.mutable_data()) =
+        matrix_from_quaternion(Quaternion<double>(q[3], q[0], q[1], q[2]));
+    return one.release().ptr();
+  });
+}
+
+// The first line of each docstring is CPython's text signature (inspect.signature reads it).
+PyMethodDef fast_from_quat_def =
+    {  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables): CPython keeps a pointer
+        "from_quat", fast_from_quat, METH_O,
+        "from_quat(quat)\n--\n\nFrom active quaternions, scalar last (x, y, z, w), shape (4,) or (N, 4); normalised."};
+PyMethodDef fast_as_matrix_def =
+    {  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables): CPython keeps a pointer
+        "as_matrix", fast_as_matrix, METH_NOARGS,
+        "as_matrix($self, /)\n--\n\nMatrices R with apply(v) = R·v: shape (3, 3) or (N, 3, 3)."};
+
+/// Puts the fast entry points in front of the pybind11 methods `from_quat` and `as_matrix`.
+void install_fast_path(py::class_<ScipyRotation>& cls) {
+  auto* type = reinterpret_cast<PyTypeObject*>(cls.ptr());  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast)
+  FastPath& f = fast_path();
+  f.from_quat = py::object(cls.attr("from_quat")).release().ptr();
+  f.as_matrix = py::object(cls.attr("as_matrix")).release().ptr();
+  const py::object function = py::reinterpret_steal<py::object>(PyCFunction_New(&fast_from_quat_def, nullptr));
+  if (!function) throw py::error_already_set();
+  const py::object static_method = py::reinterpret_steal<py::object>(PyStaticMethod_New(function.ptr()));
+  if (!static_method) throw py::error_already_set();
+  const py::object method = py::reinterpret_steal<py::object>(PyDescr_NewMethod(type, &fast_as_matrix_def));
+  if (!method) throw py::error_already_set();
+  cls.attr("from_quat") = static_method;
+  cls.attr("as_matrix") = method;
+}
+
 }  // namespace
 
 void bind_scipy_rotation(py::module_& m) {
@@ -661,6 +752,7 @@ intrinsic, in lower case extrinsic. See docs/python.md for where quatframe diffe
                        return ScipyRotation(Numbers(q.data(), static_cast<std::size_t>(q.size())),
                                             state[1].cast<bool>());
                      }));
+  install_fast_path(cls);
 }
 
 }  // namespace quatframe::python

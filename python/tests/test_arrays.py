@@ -34,6 +34,30 @@ def unit(n):
 def test_dropin_rejects_bad_quaternions(bad, message):
     with pytest.raises(ValueError, match=message):
         QR.from_quat(bad)
+    # The same quaternion as a float64 (4,) array, the case the single-rotation fast path takes
+    # when the quaternion is good: a bad one must still reach the same error.
+    with pytest.raises(ValueError, match=message):
+        QR.from_quat(np.array(bad, dtype=np.float64))
+
+
+def test_single_rotation_fast_path_is_the_general_path_bit_for_bit():
+    # from_quat of a float64 (4,) array and as_matrix of a single rotation are plain CPython
+    # functions; a list, float32 input and a stack go through the general path. Same numbers.
+    for q in rng.normal(size=(200, 4)) * np.exp(rng.uniform(-30, 30, size=(200, 1))):
+        fast = QR.from_quat(q)
+        general = QR.from_quat(q.tolist())
+        assert fast.single and general.single
+        np.testing.assert_array_equal(fast.as_quat(), general.as_quat())
+        # (a stack's matrices come from the batch kernel, whose sums may round one ulp apart)
+        np.testing.assert_allclose(fast.as_matrix(), QR.from_quat(q[None, :]).as_matrix()[0], rtol=0, atol=3e-16)
+        np.testing.assert_allclose(fast.as_matrix(), SR.from_quat(q).as_matrix(), rtol=0, atol=1e-15)
+    strided = np.array([[0.0, 9.0], [0.0, 9.0], [1.0, 9.0], [1.0, 9.0]])[:, 0]
+    np.testing.assert_allclose(QR.from_quat(strided).as_quat(), [0, 0, 2**-0.5, 2**-0.5], rtol=0, atol=2e-16)
+    assert QR.from_quat(np.float32([0, 0, 0, 2])).as_quat().tolist() == [0, 0, 0, 1]
+    with pytest.raises(TypeError):
+        QR.as_matrix(3)
+    with pytest.raises(TypeError):
+        QR.from_quat()
 
 
 def test_dropin_names_the_bad_row():
