@@ -123,4 +123,9 @@ if(PROJECT_IS_TOP_LEVEL)
   if(QUATFRAME_BUILD_FUZZERS)
     add_subdirectory(tests/fuzz)
   endif()
+  # The frame buffer's thread stress test (tests/stress): built by the tests, or alone in a
+  # ThreadSanitizer build (scripts/test: -DQUATFRAME_TSAN=ON -DQUATFRAME_BUILD_TESTS=OFF).
+  if(QUATFRAME_BUILD_TESTS OR QUATFRAME_TSAN)
+    add_subdirectory(tests/stress)
+  endif()
 endif()

@@ -6,3 +6,14 @@ if(QUATFRAME_SANITIZE)
   add_compile_options(${QUATFRAME_SANITIZER_FLAGS})
   add_link_options(${QUATFRAME_SANITIZER_FLAGS})
 endif()
+
+# QUATFRAME_TSAN=ON: ThreadSanitizer (clang), for the frame buffer's stress test; any report
+# fatal (run it with TSAN_OPTIONS=halt_on_error=1). Not together with QUATFRAME_SANITIZE.
+option(QUATFRAME_TSAN "Build with ThreadSanitizer" OFF)
+if(QUATFRAME_TSAN)
+  if(QUATFRAME_SANITIZE)
+    message(FATAL_ERROR "QUATFRAME_TSAN and QUATFRAME_SANITIZE cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()

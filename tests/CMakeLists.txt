@@ -14,6 +14,7 @@ add_executable(quatframe_tests
   scipy_reference_test.cpp
   transform_test.cpp
   frame_graph_test.cpp
+  frame_buffer_test.cpp
   frames_file_test.cpp
   batch_test.cpp
   so3_test.cpp

@@ -30,6 +30,7 @@ enum class ErrorCode {
   bad_weight,        ///< a weight that is negative, NaN or infinite
   not_increasing,    ///< spline key times that are not strictly increasing
   size_mismatch,     ///< batch arrays (Eigen maps) whose numbers of columns or rows differ
+  bad_frame_name,    ///< a frame name the frame buffer refuses: empty, or starting with '/' (as tf2)
 };
 
 /// Thrown for bad input. `what()` is one sentence that says what was wrong and its value.
@@ -63,6 +64,7 @@ class Error : public std::invalid_argument {
     case ErrorCode::bad_weight: return "bad_weight";
     case ErrorCode::not_increasing: return "not_increasing";
     case ErrorCode::size_mismatch: return "size_mismatch";
+    case ErrorCode::bad_frame_name: return "bad_frame_name";
   }
   return "unknown";
 }

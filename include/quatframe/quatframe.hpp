@@ -8,3 +8,4 @@
 #include "core.hpp"
 #include "eigen_interop.hpp"
 #include "estimation.hpp"
+#include "frame_buffer.hpp"
