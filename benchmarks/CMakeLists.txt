@@ -14,3 +14,27 @@ option(QUATFRAME_NATIVE "Compile the benchmarks with -march=native" OFF)
 if(QUATFRAME_NATIVE)
   target_compile_options(quatframe_benchmarks PRIVATE -march=native)
 endif()
+
+# The frame buffer beside tf2's BufferCore (Debian libtf2-dev: ROS 1 geometry2, no catkin needed),
+# when tf2 is installed (scripts/setup --test-tools installs it).
+find_path(QUATFRAME_TF2_INCLUDE_DIR tf2/buffer_core.h)
+find_library(QUATFRAME_TF2_LIBRARY tf2)
+find_library(QUATFRAME_ROSTIME_LIBRARY rostime)
+find_library(QUATFRAME_CPP_COMMON_LIBRARY cpp_common)
+if(QUATFRAME_TF2_INCLUDE_DIR AND QUATFRAME_TF2_LIBRARY AND QUATFRAME_ROSTIME_LIBRARY AND QUATFRAME_CPP_COMMON_LIBRARY)
+  add_executable(quatframe_frame_buffer_benchmarks frame_buffer_vs_tf2.cpp)
+  target_include_directories(quatframe_frame_buffer_benchmarks SYSTEM PRIVATE ${QUATFRAME_TF2_INCLUDE_DIR})
+  target_link_libraries(quatframe_frame_buffer_benchmarks PRIVATE quatframe::quatframe benchmark::benchmark
+    ${QUATFRAME_TF2_LIBRARY} ${QUATFRAME_ROSTIME_LIBRARY} ${QUATFRAME_CPP_COMMON_LIBRARY})
+  if(QUATFRAME_NATIVE)
+    target_compile_options(quatframe_frame_buffer_benchmarks PRIVATE -march=native)
+  endif()
+  if(QUATFRAME_BUILD_TESTS)
+    # Once, briefly: it runs, and the two buffers agree on every lookup (BM_SidesAgree).
+    add_test(NAME benchmarks.frame_buffer_vs_tf2 COMMAND quatframe_frame_buffer_benchmarks --benchmark_min_time=0.001)
+    set_tests_properties(benchmarks.frame_buffer_vs_tf2 PROPERTIES TIMEOUT 300 LABELS benchmark
+      FAIL_REGULAR_EXPRESSION "disagree|ERROR OCCURRED")
+  endif()
+else()
+  message(STATUS "tf2 (libtf2-dev) not found: the frame buffer benchmark beside tf2 is not built")
+endif()

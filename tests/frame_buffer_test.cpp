@@ -423,6 +423,9 @@ TEST(FrameBuffer, RepeatedTimesReplaceAndStaticTransformsUpdate) {
   // Static and moving links do not mix; remove_frame first.
   EXPECT_EQ(code_of([&] { (void)b.set_transform("base", "laser", 1s, ros_pose(0, 0, 0)); }), ErrorCode::needs_time);
   EXPECT_EQ(code_of([&] { b.set_static_transform("parent", "b", ros_pose(0, 0, 0)); }), ErrorCode::needs_time);
+  EXPECT_EQ(code_of([&] { (void)b.set_transform("new_parent", "laser", 1s, ros_pose(0, 0, 0)); }),
+            ErrorCode::needs_time);
+  EXPECT_FALSE(b.frame_exists("new_parent"));  // a refused insert adds no name
   b.remove_frame("laser");
   EXPECT_TRUE(b.frame_exists("laser"));
   EXPECT_EQ(b.can_transform("base", "laser", 1s).code, ErrorCode::disconnected);

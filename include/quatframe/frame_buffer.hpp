@@ -98,21 +98,20 @@ class FrameBuffer {
   /// translation).
   [[nodiscard]] Insert set_transform(const std::string& parent, const std::string& child, Time stamp,
                                      const Transform& parent_from_child, double tol = default_tolerance<double>()) {
-    check_names(parent, child);
-    const Transform pose = checked(parent_from_child, tol, parent, child);
+    const Transform pose = checked(parent, child, parent_from_child, tol);
     const std::unique_lock<std::shared_mutex> lock(mutex_);
-    const std::uint32_t child_id = id_for(child);
-    const std::uint32_t parent_id = id_for(parent);
+    const auto [parent_id, child_id] = link_ids(parent, child, Link::Kind::moving);
     Link& link = links_[child_id];
-    if (link.kind == Link::Kind::fixed) {
-      ::quatframe::detail::raise(ErrorCode::needs_time, "frame '" + child + "' has a static transform (from '" +
-                                                            names_[link.fixed_parent] +
-                                                            "'): remove_frame it before giving it samples");
-    }
     link.kind = Link::Kind::moving;
     std::deque<Sample>& s = link.samples;
     if (!s.empty() && stamp < s.back().stamp - cache_time_) return Insert::too_old;
-    auto it = std::lower_bound(s.begin(), s.end(), stamp, [](const Sample& a, Time t) { return a.stamp < t; });
+    if (s.empty() || stamp > s.back().stamp) {  // the usual case: a new newest sample
+      s.push_back(Sample{stamp, parent_id, pose});
+      const Time oldest_kept = s.back().stamp - cache_time_;
+      while (s.size() > 1 && s.front().stamp < oldest_kept) s.pop_front();
+      return Insert::added;
+    }
+    auto it = first_not_before(s, stamp);
     if (it != s.end() && it->stamp == stamp) {
       *it = Sample{stamp, parent_id, pose};
       return Insert::replaced;
@@ -127,17 +126,10 @@ class FrameBuffer {
   /// set_transform, and Error(needs_time) when child's link is moving.
   void set_static_transform(const std::string& parent, const std::string& child, const Transform& parent_from_child,
                             double tol = default_tolerance<double>()) {
-    check_names(parent, child);
-    const Transform pose = checked(parent_from_child, tol, parent, child);
+    const Transform pose = checked(parent, child, parent_from_child, tol);
     const std::unique_lock<std::shared_mutex> lock(mutex_);
-    const std::uint32_t child_id = id_for(child);
-    const std::uint32_t parent_id = id_for(parent);
+    const auto [parent_id, child_id] = link_ids(parent, child, Link::Kind::fixed);
     Link& link = links_[child_id];
-    if (link.kind == Link::Kind::moving) {
-      ::quatframe::detail::raise(ErrorCode::needs_time, "frame '" + child +
-                                                            "' is moving (it has samples): remove_frame it before "
-                                                            "giving it a static transform");
-    }
     link.kind = Link::Kind::fixed;
     link.fixed_parent = parent_id;
     link.fixed_pose = pose;
@@ -344,7 +336,9 @@ class FrameBuffer {
       ::quatframe::detail::raise(ErrorCode::cycle, "frame '" + child + "' cannot be its own parent");
     }
   }
-  static Transform checked(const Transform& t, double tol, const std::string& parent, const std::string& child) {
+  /// The pose of a new link, checked (names, translation, rotation) and normalised.
+  static Transform checked(const std::string& parent, const std::string& child, const Transform& t, double tol) {
+    check_names(parent, child);
     const std::string where = " of '" + child + "' in '" + parent + "'";
     if (!detail::is_finite(t.translation.x()) || !detail::is_finite(t.translation.y()) ||
         !detail::is_finite(t.translation.z())) {
@@ -358,6 +352,27 @@ class FrameBuffer {
     return {t.rotation.normalized(), t.translation};
   }
 
+  /// Under the exclusive lock: the ids of parent and child, new names added — after refusing,
+  /// with nothing added, a child whose link is of the other kind than `kind`.
+  std::pair<std::uint32_t, std::uint32_t> link_ids(const std::string& parent, const std::string& child,
+                                                   Link::Kind kind) {
+    const auto it = ids_.find(child);
+    if (it != ids_.end()) {
+      const Link& link = links_[it->second];
+      if (kind == Link::Kind::moving && link.kind == Link::Kind::fixed) {
+        ::quatframe::detail::raise(ErrorCode::needs_time, "frame '" + child + "' has a static transform (in '" +
+                                                              names_[link.fixed_parent] +
+                                                              "'): remove_frame it before giving it samples");
+      }
+      if (kind == Link::Kind::fixed && link.kind == Link::Kind::moving) {
+        ::quatframe::detail::raise(ErrorCode::needs_time, "frame '" + child +
+                                                              "' is moving (it has samples): remove_frame it before "
+                                                              "giving it a static transform");
+      }
+    }
+    const std::uint32_t child_id = id_for(child);
+    return {id_for(parent), child_id};
+  }
   std::uint32_t id_for(const std::string& name) {
     const auto it = ids_.find(name);
     if (it != ids_.end()) return it->second;
@@ -371,6 +386,26 @@ class FrameBuffer {
     const auto it = ids_.find(name);
     if (it == ids_.end()) ::quatframe::detail::raise(ErrorCode::unknown_frame, "frame '" + name + "' does not exist");
     return it->second;
+  }
+
+  /// The first sample at or after t (lower_bound), searched from the newest end: lookups are
+  /// mostly of recent times, so the steps grow 1, 2, 4, … back from the end before a binary search
+  /// in the bracket found (O(log d) for a time d samples from the newest).
+  template <typename Samples>  // std::deque<Sample>, const or not
+  static auto first_not_before(Samples& s, Time t) -> decltype(s.begin()) {
+    const auto before = [](const Sample& a, Time v) { return a.stamp < v; };
+    std::size_t hi = s.size();  // s[hi] (if any) is known to be ≥ t
+    std::size_t step = 1;
+    while (hi > 0) {
+      const std::size_t probe = hi > step ? hi - step : 0;
+      if (s[probe].stamp < t) {
+        return std::lower_bound(s.begin() + static_cast<std::ptrdiff_t>(probe) + 1,
+                                s.begin() + static_cast<std::ptrdiff_t>(hi), t, before);
+      }
+      hi = probe;
+      step *= 2;
+    }
+    return s.begin();
   }
 
   /// The link of `frame` at *t (at its newest sample when t is null).
@@ -393,7 +428,7 @@ class FrameBuffer {
     }
     if (*t < s.front().stamp) return Step::past;
     if (*t > s.back().stamp) return Step::future;
-    auto hi = std::lower_bound(s.begin(), s.end(), *t, [](const Sample& a, Time v) { return a.stamp < v; });
+    const auto hi = first_not_before(s, *t);
     if (hi->stamp == *t) {
       e.parent = hi->parent;
       e.parent_from_frame = hi->pose;
@@ -429,7 +464,8 @@ class FrameBuffer {
   /// frame_from_start, until a root (Walk::root), a frame of `meet` (Walk::met; its index there in
   /// *met_at), or a link without data at *t or a loop (Walk::failed, and `f`), as tf2's walk.
   Walk walk_up(std::uint32_t start, const Time* t, std::vector<Up>& out, const std::vector<Up>* meet,
-               std::size_t* met_at, const std::string& target, const std::string& source, Failure& f) const {
+               std::size_t* met_at, const std::string& target, const std::string& source, Failure& f,
+               bool compose) const {
     out.clear();
     out.push_back({start, Transform::identity(), false, Time{0}});
     std::uint32_t cur = start;
@@ -459,7 +495,8 @@ class FrameBuffer {
         return Walk::failed;
       }
       if (e.parent == kNone) return Walk::root;
-      out.push_back({e.parent, e.parent_from_frame * out.back().frame_from_start, e.moving, e.newest});
+      out.push_back({e.parent, compose ? e.parent_from_frame * out.back().frame_from_start : Transform::identity(),
+                     e.moving, e.newest});
       cur = e.parent;
     }
   }
@@ -492,30 +529,36 @@ class FrameBuffer {
     out.source = source;
     Time common = Time::max();
     bool any_moving = false;
-    if (!path(ti->second, si->second, t, out, f, &common, &any_moving)) return false;
-    if (t != nullptr) return true;
+    if (t != nullptr) return path(ti->second, si->second, t, out, f, &common, &any_moving);
     // The latest common time (tf2's Time(0)): the smallest newest stamp of the moving links
-    // below the lowest common ancestor; then the lookup at that time.
+    // below the lowest common ancestor, found by a walk that composes nothing; then the lookup
+    // at that time, or, for static links only, without one.
+    if (!path(ti->second, si->second, nullptr, out, f, &common, &any_moving, false)) return false;
+    if (time_only) {
+      out.stamp = any_moving ? common : Time{0};
+      out.timeless = !any_moving;
+      return true;
+    }
     if (!any_moving) {
+      if (!path(ti->second, si->second, nullptr, out, f, &common, &any_moving)) return false;
       out.stamp = Time{0};
       out.timeless = true;
       return true;
     }
-    out.stamp = common;
-    out.timeless = false;
-    if (time_only) return true;
-    return path(ti->second, si->second, &common, out, f, &common, &any_moving);
+    const Time at = common;
+    return path(ti->second, si->second, &at, out, f, &common, &any_moving);
   }
 
   /// target_from_source at *t through the lowest common ancestor, into out; the smallest newest
   /// stamp of the moving links on the way into *common.
   bool path(std::uint32_t target, std::uint32_t source, const Time* t, StampedTransform& out, Failure& f, Time* common,
-            bool* any_moving) const {
+            bool* any_moving, bool compose = true) const {
     thread_local std::vector<Up> up_source, up_target;
     Failure source_failure;
     std::size_t met_at = 0;
-    const Walk from_source = walk_up(source, t, up_source, nullptr, nullptr, out.target, out.source, source_failure);
-    const Walk from_target = walk_up(target, t, up_target, &up_source, &met_at, out.target, out.source, f);
+    const Walk from_source =
+        walk_up(source, t, up_source, nullptr, nullptr, out.target, out.source, source_failure, compose);
+    const Walk from_target = walk_up(target, t, up_target, &up_source, &met_at, out.target, out.source, f, compose);
     if (from_target != Walk::met) {
       // A source walk that stopped short may have met the target's above where it stopped: its
       // failure is the cause. Otherwise the target's walk checked every frame against the whole

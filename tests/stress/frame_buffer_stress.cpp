@@ -124,6 +124,7 @@ int main(int argc, char** argv) {
   };
 
   std::vector<std::thread> threads;
+  threads.reserve(static_cast<std::size_t>(readers) + 3);
   for (int i = 0; i < readers; ++i) threads.emplace_back(reader, 17U + static_cast<unsigned>(i));
   threads.emplace_back(writer, "odom", "base", &base_in_odom);
   threads.emplace_back(writer, "base", "arm", &arm_in_base);
