@@ -393,6 +393,49 @@ TEST(FrameBuffer, Tf2LatestCommonTime) {
             "frames 'a' and 'e' are not connected: 'a' is in the tree of 'parent's parent', 'e' in the tree of 'f'");
 }
 
+TEST(FrameBuffer, Tf2CanTransformBasicAndAdvanced) {
+  // buffer_core_test tf.canTransform: a two-link tree with samples at 10 … 19 s. tf2's time 0
+  // ("latest") is FrameBuffer::latest, and, in the advanced (time-travel) form, the latest
+  // common time of that leg.
+  FrameBuffer b;
+  for (int i = 10; i < 20; ++i) {
+    ASSERT_EQ(b.set_transform("parent", "child", sec(i), turned_z(0.5, V(0, 0, 0))), Insert::added);
+    ASSERT_EQ(b.set_transform("parent", "other_child", sec(i), turned_z(0.5, V(0, 0, 0))), Insert::added);
+  }
+  const ns old_time = sec(5), valid_time = sec(15), future_time = sec(25);
+  for (const ns t : {old_time, valid_time, future_time}) EXPECT_TRUE(b.can_transform("some_frame", "some_frame", t));
+  EXPECT_TRUE(b.can_transform("some_frame", "some_frame", FrameBuffer::latest));
+  // Basic API.
+  EXPECT_TRUE(b.can_transform("child", "parent", valid_time));
+  EXPECT_TRUE(b.can_transform("child", "other_child", valid_time));
+  EXPECT_TRUE(b.can_transform("child", "parent", FrameBuffer::latest));
+  EXPECT_TRUE(b.can_transform("child", "other_child", FrameBuffer::latest));
+  EXPECT_FALSE(b.can_transform("child", "parent", old_time));
+  EXPECT_FALSE(b.can_transform("child", "other_child", old_time));
+  EXPECT_FALSE(b.can_transform("child", "parent", future_time));
+  EXPECT_FALSE(b.can_transform("child", "other_child", future_time));
+  for (const ns t : {old_time, valid_time, future_time}) EXPECT_TRUE(b.can_transform("child", "child", t));
+  // Advanced API, source = fixed: the first leg (child ← child) is the identity at any time.
+  const ns zero = b.latest_common_time("child", "parent").value();
+  EXPECT_EQ(zero, sec(19));
+  for (const ns t : {zero, old_time, valid_time, future_time}) {
+    EXPECT_TRUE(b.can_transform("child", t, "parent", valid_time, "child"));
+    EXPECT_TRUE(b.can_transform("child", t, "other_child", valid_time, "child"));
+  }
+  EXPECT_FALSE(b.can_transform("child", valid_time, "parent", old_time, "child"));  // into the past
+  EXPECT_FALSE(b.can_transform("child", valid_time, "other_child", old_time, "child"));
+  EXPECT_FALSE(b.can_transform("child", valid_time, "parent", future_time, "child"));  // into the future
+  EXPECT_FALSE(b.can_transform("child", valid_time, "other_child", future_time, "child"));
+  // Target = fixed: the second leg (parent ← parent) is the identity at any time.
+  EXPECT_TRUE(b.can_transform("child", zero, "parent", valid_time, "parent"));
+  EXPECT_FALSE(b.can_transform("child", old_time, "parent", valid_time, "parent"));
+  EXPECT_TRUE(b.can_transform("child", valid_time, "parent", valid_time, "parent"));
+  EXPECT_FALSE(b.can_transform("child", future_time, "parent", valid_time, "parent"));
+  for (const ns t : {zero, old_time, valid_time, future_time}) {
+    EXPECT_TRUE(b.can_transform("child", valid_time, "parent", t, "parent"));
+  }
+}
+
 TEST(FrameBuffer, TimeTravelThroughAFixedFrame) {
   // A base driving +x at 1 m/s in odom, a camera 0.5 m above it. A point the camera saw at t1 is,
   // in the camera at t2 (odom fixed between), (t1 − t2) along x further: the base moved forward.

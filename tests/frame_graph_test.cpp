@@ -151,4 +151,28 @@ TEST(FrameGraph, WindowBoundsMemory) {
   EXPECT_NEAR(g.lookup("world", "robot", 97.05).translation.x(), 97.05, 1e-12);
 }
 
+TEST(FrameGraph, LatestCommonTimeOfAPath) {
+  // tf2's getLatestCommonTime on the graph: the smallest newest sample time of the moving frames
+  // below the lowest common ancestor; none for a static path.
+  FrameGraph g;
+  g.add_root("world");
+  g.add_moving_frame("odom", "world", 0);
+  g.add_moving_frame("base", "odom", 0);
+  g.add_frame("camera", "base", RT::identity());
+  g.add_frame("mast", "world", RT::identity());
+  g.add_sample("odom", 1.0, RT::identity());
+  g.add_sample("odom", 4.0, RT::identity());
+  g.add_sample("base", 2.0, RT::identity());
+  g.add_sample("base", 3.5, RT::identity());
+  EXPECT_EQ(g.latest_common_time("world", "camera"), 3.5);
+  EXPECT_EQ(g.latest_common_time("camera", "world"), 3.5);
+  EXPECT_EQ(g.latest_common_time("odom", "world"), 4.0);
+  EXPECT_EQ(g.latest_common_time("odom", "camera"), 3.5);  // odom's own link is above the ancestor
+  EXPECT_EQ(g.latest_common_time("mast", "world"), std::nullopt);
+  EXPECT_EQ(g.latest_common_time("camera", "base"), std::nullopt);
+  g.add_moving_frame("drone", "world", 0);
+  EXPECT_EQ(qf_test::code_of([&] { (void)g.latest_common_time("drone", "world"); }), ErrorCode::out_of_range);
+  EXPECT_EQ(qf_test::code_of([&] { g.add_root("/map"); }), ErrorCode::bad_frame_name);
+}
+
 }  // namespace

@@ -144,6 +144,8 @@ const BadFile kBadFiles[] = {
      ErrorCode::bad_file, 5, "frames.B.samples[0].time", "missing"},
     {"bad window", "[frames.A]\n[frames.B]\nparent = \"A\"\nwindow = -1\n[[frames.B.samples]]\ntime = 0\n",
      ErrorCode::bad_file, 4, "frames.B.window", "positive"},
+    {"tf1's leading slash", "[frames.world]\n[frames.\"/base\"]\nparent = \"world\"\n", ErrorCode::bad_frame_name, 2,
+     "frames./base", "frame name '/base' starts with '/': tf2 refuses it too (tf1's namespace prefix); write 'base'"},
 };
 
 TEST(FramesFile, EachKindOfBadFile) {

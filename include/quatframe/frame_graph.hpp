@@ -5,6 +5,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -132,6 +133,28 @@ class BasicFrameGraph {
     return {n.samples.front().time, n.samples.back().time};
   }
 
+  /// The latest time at which every moving frame on the path between the two has data: the
+  /// smallest of their newest sample times, over the frames below the lowest common ancestor
+  /// (tf2's latest common time); nothing when the path holds no moving frame. Throws
+  /// Error(unknown_frame), Error(disconnected), and Error(out_of_range) for a moving frame
+  /// without samples.
+  [[nodiscard]] std::optional<T> latest_common_time(const std::string& target, const std::string& source) const {
+    const std::string lca = common_ancestor(target, source);
+    std::optional<T> latest;
+    for (const std::string& start : {source, target}) {
+      for (std::string cur = start; cur != lca; cur = node(cur).parent) {
+        const Node& n = node(cur);
+        if (!n.moving) continue;
+        if (n.samples.empty()) {
+          ::quatframe::detail::raise(ErrorCode::out_of_range, "moving frame '" + cur + "' has no samples");
+        }
+        const T newest = n.samples.back().time;
+        if (!latest || newest < *latest) latest = newest;
+      }
+    }
+    return latest;
+  }
+
   /// Every frame, each tree depth first from its root, children in the order they were added.
   [[nodiscard]] std::vector<FrameInfo> frames() const {
     std::vector<FrameInfo> out;
@@ -214,6 +237,14 @@ class BasicFrameGraph {
 
   void check_new_name(const std::string& name) const {
     if (name.empty()) ::quatframe::detail::raise(ErrorCode::unknown_frame, "a frame needs a name");
+    if (name.front() == '/') {
+      // As tf2 (and quatframe's FrameBuffer): a leading '/' was tf1's namespace prefix.
+      ::quatframe::detail::raise(ErrorCode::bad_frame_name,
+                                 "frame name '" + name +
+                                     "' starts with '/': tf2 refuses it too (tf1's "
+                                     "namespace prefix); write '" +
+                                     name.substr(std::min(name.find_first_not_of('/'), name.size())) + "'");
+    }
     if (contains(name)) ::quatframe::detail::raise(ErrorCode::duplicate_frame, "frame '" + name + "' is defined twice");
   }
   void check_new_child(const std::string& name, const std::string& parent) const {
@@ -295,7 +326,15 @@ class BasicFrameGraph {
 
   [[nodiscard]] Transform lookup_impl(const std::string& target, const std::string& source, const T* time,
                                       Extrapolation ex) const {
-    // Lowest common ancestor: walk the deeper one up until the two meet.
+    const std::string a = common_ancestor(target, source);
+    const Transform lca_from_source = up_to(source, a, time, ex);
+    const Transform lca_from_target = up_to(target, a, time, ex);
+    return lca_from_target.inverse() * lca_from_source;
+  }
+
+  /// The lowest common ancestor: walk the deeper one up until the two meet. Throws
+  /// Error(unknown_frame), Error(disconnected).
+  [[nodiscard]] std::string common_ancestor(const std::string& target, const std::string& source) const {
     std::string a = source, b = target;
     while (node(a).depth > node(b).depth) a = node(a).parent;
     while (node(b).depth > node(a).depth) b = node(b).parent;
@@ -310,9 +349,7 @@ class BasicFrameGraph {
       a = pa;
       b = pb;
     }
-    const Transform lca_from_source = up_to(source, a, time, ex);
-    const Transform lca_from_target = up_to(target, a, time, ex);
-    return lca_from_target.inverse() * lca_from_source;
+    return a;
   }
 
   [[nodiscard]] std::string root_of(std::string name) const {

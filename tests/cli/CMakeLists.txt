@@ -376,6 +376,21 @@ cli_test(frames_ros_file_point RC 0 OUT "^1.1 0 0.5\n$" ARGS frames ${PROJECT_SO
 cli_test(frames_ros_echo RC 0
   OUT "^camera relative to base_link \\(ros convention, as tf2_echo base_link camera prints it\\).*\n- Translation: \\[0.1, 0, 0.5\\]\n- Rotation: in Quaternion \\(xyzw\\) \\[-0.5, 0.5, -0.5, 0.5\\]\n- Rotation: in RPY \\(radian\\) \\[-1.570796326794896[0-9]*, 0, -1.570796326794896[0-9]*\\]\n"
   ARGS frames ${PROJECT_SOURCE_DIR}/examples/frames/tf_camera.toml --from camera --to base_link --convention ros)
+# --time latest: the latest time every moving frame on the path has data (tf2's Time(0)); the
+# robot's base has samples at 0 and 10 s, so the camera in the world is at 10 s.
+cli_test(frames_time_latest RC 0
+  OUT "^camera relative to world \\(ros convention, as tf2_echo world camera prints it\\).*\nAt time 10 \\(the latest common time\\)\n- Translation: \\[2, 0.2, 0.5\\]\n"
+  ARGS frames ${PROJECT_SOURCE_DIR}/examples/frames/robot.toml --from camera --to world --time latest --convention ros)
+cli_test(frames_time_latest_json RC 0 OUT "\"latest\":true.*\"time\":10.0"
+  ARGS frames ${PROJECT_SOURCE_DIR}/examples/frames/robot.toml --from camera --to world --time latest --json)
+# A static path has no time: the transform, and no "At time".
+cli_test(frames_time_latest_static RC 0 OUT "^base from camera: carries camera coordinates to base"
+  ARGS frames ${PROJECT_SOURCE_DIR}/examples/frames/robot.toml --from camera --to base --time latest)
+cli_test(frames_time_latest_needs_a_path RC 2
+  ERR "^quatframe: --time latest needs --from/--to or --relative: it is the latest time of their path\n$"
+  ARGS frames ${PROJECT_SOURCE_DIR}/examples/frames/robot.toml --time latest)
+cli_test(frames_time_not_a_number RC 2 ERR "^quatframe: --time takes a number of seconds or 'latest', got 'soon'\n$"
+  ARGS frames ${PROJECT_SOURCE_DIR}/examples/frames/robot.toml --from camera --to world --time soon)
 
 # The tool against scipy (python3-scipy) on the cookbook's tasks, and the cookbook itself: every
 # command in docs/cookbook.md run and its output compared.

@@ -20,12 +20,13 @@ struct FramesOptions {
   std::vector<std::string> relative;   // --relative A B
   std::string global;                  // --global G
   std::optional<double> time;          // --time T, for moving frames
+  bool latest = false;                 // --time latest: the latest common time of the path
   bool extrapolate = false;            // --extrapolate
   EulerSequence sequence = EulerSequence::zyx();
   EulerFrame frame = EulerFrame::intrinsic;  // for printing Euler angles
   bool degrees = false;
   bool json = false;
-  Convention convention;               // how the transform is printed
+  Convention convention;  // how the transform is printed
   Real gimbal_tolerance = gimbal_lock_tolerance<Real>();
 };
 
@@ -38,9 +39,7 @@ constexpr Real kPi = 3.141592653589793238462643383279502884L;
 
 Real angle_out(const FramesOptions& o, Real radians) { return o.degrees ? radians * (180 / kPi) : radians; }
 
-std::vector<double> clean(const V& v) {
-  return {json_number(v(0)), json_number(v(1)), json_number(v(2))};
-}
+std::vector<double> clean(const V& v) { return {json_number(v(0)), json_number(v(1)), json_number(v(2))}; }
 /// Text of a 3-vector. Components smaller than 1e-15 of its largest are rounding residue of the
 /// rotation (a 90° turn leaves 2.2e-16 where the answer is 0) and print as 0; --json keeps them.
 std::string text(const V& v) {
@@ -103,35 +102,37 @@ std::string bracketed(std::initializer_list<Real> values) {
 /// ^from_to q; roll, pitch, yaw are those of FROM relative to TO.
 void print_active(const Pose& t, const FramesOptions& o, Output& out) {
   const Quaternion<Real> a = canonical(t.rotation);  // ^from_to q = the active quaternion of from in to
-  const V origin = t.translation;                     // from's origin in to
+  const V origin = t.translation;                    // from's origin in to
   const bool last = o.convention.scalar_last || o.convention.jpl;
   const EulerAngles<Real> rpy =
       euler_from_quaternion(a.conjugate(), EulerSequence::parse("xyz"), EulerFrame::extrinsic, o.gimbal_tolerance);
   const Matrix3<Real> r = matrix_from_quaternion(a);  // carries `from` coordinates into `to`
   if (o.json) {
-    nlohmann::json j{{"from", o.from},
-                     {"to", o.to},
-                     {"convention", o.convention.name},
-                     {"translation", clean(origin)},
-                     {"quat", last ? nlohmann::json{json_number(a.x()), json_number(a.y()), json_number(a.z()),
-                                                    json_number(a.w())}
-                                   : nlohmann::json{json_number(a.w()), json_number(a.x()), json_number(a.y()),
-                                                    json_number(a.z())}},
-                     {"order", last ? "xyzw" : "wxyz"},
-                     {"rpy", clean(rpy.angles)},
-                     {"gimbal_lock", rpy.gimbal_lock},
-                     {"matrix4", {{json_number(r(0, 0)), json_number(r(0, 1)), json_number(r(0, 2)), json_number(origin(0))},
-                                  {json_number(r(1, 0)), json_number(r(1, 1)), json_number(r(1, 2)), json_number(origin(1))},
-                                  {json_number(r(2, 0)), json_number(r(2, 1)), json_number(r(2, 2)), json_number(origin(2))},
-                                  {0.0, 0.0, 0.0, 1.0}}}};
+    nlohmann::json j{
+        {"from", o.from},
+        {"to", o.to},
+        {"convention", o.convention.name},
+        {"translation", clean(origin)},
+        {"quat", last ? nlohmann::json{json_number(a.x()), json_number(a.y()), json_number(a.z()), json_number(a.w())}
+                      : nlohmann::json{json_number(a.w()), json_number(a.x()), json_number(a.y()), json_number(a.z())}},
+        {"order", last ? "xyzw" : "wxyz"},
+        {"rpy", clean(rpy.angles)},
+        {"gimbal_lock", rpy.gimbal_lock},
+        {"matrix4",
+         {{json_number(r(0, 0)), json_number(r(0, 1)), json_number(r(0, 2)), json_number(origin(0))},
+          {json_number(r(1, 0)), json_number(r(1, 1)), json_number(r(1, 2)), json_number(origin(1))},
+          {json_number(r(2, 0)), json_number(r(2, 1)), json_number(r(2, 2)), json_number(origin(2))},
+          {0.0, 0.0, 0.0, 1.0}}}};
     if (o.time) j["time"] = *o.time;
+    if (o.latest) j["latest"] = true;
     out.write(j.dump() + "\n");
     return;
   }
-  std::string s = fmt::format("{} relative to {} ({} convention, as tf2_echo {} {} prints it): carries {} "
-                              "coordinates into {}\n",
-                              o.from, o.to, o.convention.name, o.to, o.from, o.from, o.to);
-  if (o.time) s += fmt::format("At time {}\n", number(*o.time));
+  std::string s = fmt::format(
+      "{} relative to {} ({} convention, as tf2_echo {} {} prints it): carries {} "
+      "coordinates into {}\n",
+      o.from, o.to, o.convention.name, o.to, o.from, o.from, o.to);
+  if (o.time) s += fmt::format("At time {}{}\n", number(*o.time), o.latest ? " (the latest common time)" : "");
   s += "- Translation: " + bracketed({origin(0), origin(1), origin(2)}) + "\n";
   s += fmt::format("- Rotation: in Quaternion ({}) {}\n", last ? "xyzw" : "wxyz",
                    last ? bracketed({a.x(), a.y(), a.z(), a.w()}) : bracketed({a.w(), a.x(), a.y(), a.z()}));
@@ -140,7 +141,9 @@ void print_active(const Pose& t, const FramesOptions& o, Output& out) {
        bracketed({rpy.angles(0) * 180 / kPi, rpy.angles(1) * 180 / kPi, rpy.angles(2) * 180 / kPi}) +
        (rpy.gimbal_lock ? "  # gimbal lock: roll and yaw are determined only together" : "") + "\n";
   s += "- Matrix:\n";
-  for (int row = 0; row < 3; ++row) s += "  " + text(V(r(row, 0), r(row, 1), r(row, 2))) + " " + number(std::abs(origin(row)) <= Real(1e-15) ? Real(0) : origin(row)) + "\n";
+  for (int row = 0; row < 3; ++row)
+    s += "  " + text(V(r(row, 0), r(row, 1), r(row, 2))) + " " +
+         number(std::abs(origin(row)) <= Real(1e-15) ? Real(0) : origin(row)) + "\n";
   s += "  0 0 0 1\n";
   out.write(s);
 }
@@ -166,6 +169,7 @@ void print_transform(const Pose& t, const FramesOptions& o, Output& out) {
           {"lock_distance", json_number(angle_out(o, e.lock_distance))}}},
         {"origin", clean(t.translation)}};
     if (o.time) j["time"] = *o.time;
+    if (o.latest) j["latest"] = true;
     out.write(j.dump() + "\n");
     return;
   }
@@ -200,22 +204,42 @@ void print_relative(const Graph& g, const FramesOptions& o, Output& out) {
   const double angle = static_cast<double>(angle_out(o, rel.angle));
   if (o.json) {
     out.write(nlohmann::json{{"from", a},
-                                  {"to", b},
-                                  {"global", o.global},
-                                  {"angle", angle},
-                                  {"degrees", o.degrees},
-                                  {"axis_in_global", clean(rel.axis_in_global)},
-                                  {"axis_in_from", clean(rel.axis_in_first)}}
-                           .dump() +
-                       "\n");
+                             {"to", b},
+                             {"global", o.global},
+                             {"angle", angle},
+                             {"degrees", o.degrees},
+                             {"axis_in_global", clean(rel.axis_in_global)},
+                             {"axis_in_from", clean(rel.axis_in_first)}}
+                  .dump() +
+              "\n");
     return;
   }
   out.write(fmt::format("{} is {} turned by {}{} about\n  {} in {}\n  {} in {}\n", b, a, number(angle),
-                             o.degrees ? "°" : " rad", text(rel.axis_in_global), o.global, text(rel.axis_in_first), a));
+                        o.degrees ? "°" : " rad", text(rel.axis_in_global), o.global, text(rel.axis_in_first), a));
 }
 
-void run_frames(const FramesOptions& o, std::istream& in, Output& out) {
-  if (o.convention.jpl) throw UsageError("frames prints the frame or an active (ros, scipy, eigen) convention, not jpl");
+/// --time latest: the latest time every moving frame on the lookups' paths has data (tf2's
+/// Time(0)); none when the paths hold no moving frame (the transforms are static).
+std::optional<double> latest_time(const Graph& g, const FramesOptions& o) {
+  std::vector<std::pair<std::string, std::string>> paths;
+  if (!o.relative.empty()) {
+    paths = {{o.global, o.relative[0]}, {o.global, o.relative[1]}};
+  } else {
+    paths = {{o.to, o.from}};
+  }
+  std::optional<double> latest;
+  for (const auto& [to, from] : paths) {
+    if (const std::optional<Real> t = g.latest_common_time(to, from)) {
+      if (!latest || static_cast<double>(*t) < *latest) latest = static_cast<double>(*t);
+    }
+  }
+  return latest;
+}
+
+void run_frames(const FramesOptions& options, std::istream& in, Output& out) {
+  FramesOptions o = options;
+  if (o.convention.jpl)
+    throw UsageError("frames prints the frame or an active (ros, scipy, eigen) convention, not jpl");
   const bool transform = !o.from.empty() || !o.to.empty();
   if (transform && (o.from.empty() || o.to.empty())) throw UsageError("--from and --to go together");
   if (!o.relative.empty() && o.global.empty()) throw UsageError("--relative A B needs --global G");
@@ -223,7 +247,14 @@ void run_frames(const FramesOptions& o, std::istream& in, Output& out) {
   if (transform && !o.relative.empty()) throw UsageError("--relative does not go with --from/--to");
   if ((o.vector || o.point) && !transform) throw UsageError("--vector and --point need --from and --to");
   if (o.vector && o.point) throw UsageError("give --vector or --point, not both");
+  if (o.latest && !transform && o.relative.empty()) {
+    throw UsageError("--time latest needs --from/--to or --relative: it is the latest time of their path");
+  }
   const Graph g = load_frames_file<Real>(o.file);
+  if (o.latest) {
+    o.time = latest_time(g, o);
+    if (!o.time) o.latest = false;  // no moving frame on the path: a static transform, no time
+  }
 
   if (!o.relative.empty()) {
     print_relative(g, o, out);
@@ -255,7 +286,7 @@ struct FramesArgs {
   std::string seq = "zyx";
   bool intrinsic = false, extrinsic = false;
   std::vector<std::string> vector_numbers, point_numbers, values;
-  double time = 0;
+  std::string time;
   std::string convention = "frame";
   CLI::Option* vector_opt = nullptr;
   CLI::Option* point_opt = nullptr;
@@ -286,7 +317,9 @@ void register_frames(CLI::App& app) {
   a->vector_opt->excludes(a->point_opt);
   frames->add_option("--relative", fo.relative, "Two frames A B: how B is turned from A")->expected(2);
   frames->add_option("--global", fo.global, "The global frame for --relative");
-  a->time_opt = frames->add_option("--time", a->time, "Time (seconds) for moving frames");
+  a->time_opt = frames->add_option("--time", a->time,
+                                   "Time (seconds) for moving frames, or 'latest': the latest time all moving frames "
+                                   "on the path have data (tf2's Time(0))");
   frames->add_flag("--extrapolate", fo.extrapolate, "Allow times outside a moving frame's data");
   frames->add_option("--seq", a->seq, "Euler sequence for printing (default zyx)");
   auto* fi = frames->add_flag("--intrinsic", a->intrinsic, "Euler turns about the moving axes (default)");
@@ -317,7 +350,21 @@ void register_frames(CLI::App& app) {
       throw UsageError(fmt::format("{} takes 3 numbers (or none, to read standard input), got {}",
                                    o.vector ? "--vector" : "--point", o.numbers.size()));
     }
-    if (a->time_opt->count() > 0) o.time = a->time;
+    if (a->time_opt->count() > 0) {
+      if (a->time == "latest") {
+        o.latest = true;
+      } else {
+        std::vector<Real> t;
+        try {
+          t = parse_numbers(std::vector<std::string>{a->time});
+        } catch (const InputError&) {
+        }
+        if (t.size() != 1 || !std::isfinite(static_cast<double>(t[0]))) {
+          throw UsageError(fmt::format("--time takes a number of seconds or 'latest', got '{}'", a->time));
+        }
+        o.time = static_cast<double>(t[0]);
+      }
+    }
     std::optional<EulerFrame> frame;
     if (a->intrinsic) frame = EulerFrame::intrinsic;
     if (a->extrinsic) frame = EulerFrame::extrinsic;
