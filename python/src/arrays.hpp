@@ -64,16 +64,32 @@ inline MatrixStack matrix_stack(const py::object& obj) {
   return m;
 }
 
-/// Raises ValueError naming `what` and the row if any element of the n·width values is NaN or
-/// infinite.
+/// Whether all n values are finite: x − x is 0 for a finite x and NaN for a NaN or an infinity,
+/// and the sum of the differences is 0 only when all are. Four independent sums and no branch, so
+/// that the scan runs at memory speed.
 template <typename T>
-void require_finite_rows(const T* data, std::size_t rows, std::size_t width, const char* what) {
+[[nodiscard]] bool all_finite(const T* data, std::size_t n) noexcept {
+  T sum[4] = {T(0), T(0), T(0), T(0)};  // NOLINT(cppcoreguidelines-avoid-c-arrays,modernize-avoid-c-arrays)
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    for (std::size_t k = 0; k < 4; ++k) sum[k] += data[i + k] - data[i + k];
+  }
+  for (; i < n; ++i) sum[0] += data[i] - data[i];
+  return sum[0] + sum[1] + sum[2] + sum[3] == T(0);
+}
+
+/// Raises ValueError naming `what` and the row if any element of the rows·width values is NaN or
+/// infinite; rows are numbered from `first_row` (for a block of a larger array).
+template <typename T>
+void require_finite_rows(const T* data, std::size_t rows, std::size_t width, const char* what,
+                         std::size_t first_row = 0) {
+  if (all_finite(data, rows * width)) return;
   for (std::size_t i = 0; i < rows; ++i) {
     for (std::size_t k = 0; k < width; ++k) {
       const T v = data[i * width + k];
       if (!(v - v == T(0))) {
-        throw py::value_error(std::string("Found a NaN or an infinity in ") + what + " (row " + std::to_string(i) +
-                              ", value " + std::to_string(k) + ").");
+        throw py::value_error(std::string("Found a NaN or an infinity in ") + what + " (row " +
+                              std::to_string(first_row + i) + ", value " + std::to_string(k) + ").");
       }
     }
   }

@@ -442,7 +442,6 @@ py::array apply(const ScipyRotation& r, const py::object& vectors, bool inverse_
         "Expected equal numbers of rotations and vectors , or a single rotation, or a single vector, got " +
         std::to_string(n_rotations) + " rotations and " + std::to_string(n_vectors) + " vectors.");
   }
-  require_finite_rows(v.data(), n_vectors, 3, "`vectors`");
   const std::size_t n = std::max(n_vectors, n_rotations);
   std::vector<py::ssize_t> shape;
   if (!(r.single() && single_vector)) shape.push_back(static_cast<py::ssize_t>(n));
@@ -453,11 +452,20 @@ py::array apply(const ScipyRotation& r, const py::object& vectors, bool inverse_
   const double s = inverse_rotation ? -1.0 : 1.0;
   const GilRelease release(n);
   if (n_rotations == 1) {
-    // One rotation, many vectors: the batch kernel through R(q), computed once.
+    // One rotation, many vectors: the batch kernel through R(q), computed once, a block at a
+    // time, each block checked for NaN and infinity just before it is rotated (so that it is
+    // read from memory once, not once for the check and once for the rotation).
     const double* q = r.data();
-    transform_vectors(Quaternion<double>(q[3], s * q[0], s * q[1], s * q[2]), in, o, n_vectors);
+    const Quaternion<double> rotation(q[3], s * q[0], s * q[1], s * q[2]);
+    constexpr std::size_t kBlock = 2048;  // vectors: 48 KiB in, 48 KiB out
+    for (std::size_t first = 0; first < n_vectors; first += kBlock) {
+      const std::size_t count = std::min(kBlock, n_vectors - first);
+      require_finite_rows(in + 3 * first, count, 3, "`vectors`", first);
+      transform_vectors(rotation, in + 3 * first, o + 3 * first, count);
+    }
     return std::move(out);
   }
+  require_finite_rows(in, n_vectors, 3, "`vectors`");
   if (n_vectors == n_rotations) {
     // A rotation per vector: the batch kernel q ⊗ v ⊗ q*, on chunks reordered to (w, x, y, z).
     for_wxyz_chunks(r, inverse_rotation, [in, o](const double* wxyz, std::size_t first, std::size_t count) {

@@ -40,6 +40,19 @@ def test_dropin_rejects_bad_quaternions(bad, message):
         QR.from_quat(np.array(bad, dtype=np.float64))
 
 
+@pytest.mark.parametrize("row", [0, 2047, 2048, 5000, 9999])
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_apply_names_the_bad_vector_in_any_block(row, bad):
+    # One rotation applied to many vectors checks them a block (2048) at a time, just before
+    # rotating each: the row in the message is the row of the whole array.
+    v = rng.normal(size=(10000, 3))
+    v[row, 1] = bad
+    with pytest.raises(ValueError, match=rf"NaN or an infinity in `vectors` \(row {row}, value 1\)"):
+        QR.from_quat([0, 0, 0.6, 0.8]).apply(v)
+    with pytest.raises(ValueError, match=rf"\(row {row}, value 1\)"):
+        QR.from_quat([[0, 0, 0.6, 0.8]] * 10000).apply(v)
+
+
 def test_single_rotation_fast_path_is_the_general_path_bit_for_bit():
     # from_quat of a float64 (4,) array and as_matrix of a single rotation are plain CPython
     # functions; a list, float32 input and a stack go through the general path. Same numbers.
