@@ -288,12 +288,20 @@ class FrameBuffer {
     Transform fixed_pose = Transform::identity();
     std::deque<Sample> samples;
   };
-  /// One step up: the parent and parent_from_frame, at a time.
+  /// One step up: the parent and parent_from_frame, at a time. `pose` points at the stored
+  /// transform (static, or a sample at that very time), or at `interpolated`; not copyable.
   struct Edge {
     std::uint32_t parent = kNone;
-    Transform parent_from_frame = Transform::identity();
+    const Transform* pose = nullptr;
+    Transform interpolated;
     Time newest{0};  // the newest stamp of a moving link
     bool moving = false;
+    Edge() = default;
+    Edge(const Edge&) = delete;
+    Edge& operator=(const Edge&) = delete;
+    Edge(Edge&&) = delete;
+    Edge& operator=(Edge&&) = delete;
+    ~Edge() = default;
   };
   enum class Step { ok, past, future };
   struct Failure {
@@ -411,19 +419,20 @@ class FrameBuffer {
   /// The link of `frame` at *t (at its newest sample when t is null).
   Step edge(std::uint32_t frame, const Time* t, Edge& e) const {
     const Link& link = links_[frame];
-    e = Edge{};
+    e.moving = false;
     if (link.kind == Link::Kind::fixed) {
       e.parent = link.fixed_parent;
-      e.parent_from_frame = link.fixed_pose;
+      e.pose = &link.fixed_pose;
       return Step::ok;
     }
+    e.parent = kNone;
     if (link.kind == Link::Kind::none || link.samples.empty()) return Step::ok;  // a root (now)
     const std::deque<Sample>& s = link.samples;
     e.moving = true;
     e.newest = s.back().stamp;
     if (t == nullptr) {
       e.parent = s.back().parent;
-      e.parent_from_frame = s.back().pose;
+      e.pose = &s.back().pose;
       return Step::ok;
     }
     if (*t < s.front().stamp) return Step::past;
@@ -431,7 +440,7 @@ class FrameBuffer {
     const auto hi = first_not_before(s, *t);
     if (hi->stamp == *t) {
       e.parent = hi->parent;
-      e.parent_from_frame = hi->pose;
+      e.pose = &hi->pose;
       return Step::ok;
     }
     const Sample& a = *(hi - 1);
@@ -439,13 +448,19 @@ class FrameBuffer {
     e.parent = a.parent;
     if (a.parent != b.parent) {
       // Re-parented between the two samples: no interpolation across parents; the earlier holds (tf2).
-      e.parent_from_frame = a.pose;
+      e.pose = &a.pose;
       return Step::ok;
     }
     const double s01 = static_cast<double>((*t - a.stamp).count()) / static_cast<double>((b.stamp - a.stamp).count());
-    e.parent_from_frame = {slerp(a.pose.rotation, b.pose.rotation, s01),
-                           a.pose.translation + s01 * (b.pose.translation - a.pose.translation)};
+    e.interpolated = {slerp(a.pose.rotation, b.pose.rotation, s01),
+                      a.pose.translation + s01 * (b.pose.translation - a.pose.translation)};
+    e.pose = &e.interpolated;
     return Step::ok;
+  }
+
+  /// c_from_b ∘ b_from_a without renormalising the product (see path()).
+  static Transform then(const Transform& c_from_b, const Transform& b_from_a) noexcept {
+    return {c_from_b.rotation * b_from_a.rotation, c_from_b.apply_to_point(b_from_a.translation)};
   }
 
   /// A time in seconds, exactly: "4 s", "0.0002 s", "-1.5 s".
@@ -469,6 +484,7 @@ class FrameBuffer {
     out.clear();
     out.push_back({start, Transform::identity(), false, Time{0}});
     std::uint32_t cur = start;
+    Edge e;
     for (std::size_t depth = 0;; ++depth) {
       if (meet != nullptr) {
         for (std::size_t i = 0; i < meet->size(); ++i) {
@@ -483,7 +499,6 @@ class FrameBuffer {
                                    "'), looking up '" + source + "' in '" + target + "'"};
         return Walk::failed;
       }
-      Edge e;
       const Step step = edge(cur, t, e);
       if (step != Step::ok) {
         const std::deque<Sample>& s = links_[cur].samples;
@@ -495,9 +510,72 @@ class FrameBuffer {
         return Walk::failed;
       }
       if (e.parent == kNone) return Walk::root;
-      out.push_back({e.parent, compose ? e.parent_from_frame * out.back().frame_from_start : Transform::identity(),
-                     e.moving, e.newest});
+      out.push_back(
+          {e.parent, compose ? then(*e.pose, out.back().frame_from_start) : Transform::identity(), e.moving, e.newest});
       cur = e.parent;
+    }
+  }
+
+  /// The latest common time of the path from source to target (the smallest newest stamp of the
+  /// moving links below the lowest common ancestor), by a walk of frame ids along the newest
+  /// samples' parents: no pose is read. false and `f` for no path or a loop.
+  bool latest_along(std::uint32_t target, std::uint32_t source, Time* common, bool* any_moving,
+                    const StampedTransform& names, Failure& f) const {
+    struct Hop {
+      std::uint32_t frame;
+      bool moving;  // the link into this frame from the one before
+      Time newest;
+    };
+    // The newest parent of a frame, whether its link moves, and its newest stamp.
+    const auto up_from = [this](std::uint32_t frame, Hop& next) {
+      const Link& link = links_[frame];
+      if (link.kind == Link::Kind::fixed) {
+        next = {link.fixed_parent, false, Time{0}};
+        return true;
+      }
+      if (link.kind == Link::Kind::none || link.samples.empty()) return false;
+      next = {link.samples.back().parent, true, link.samples.back().stamp};
+      return true;
+    };
+    const auto loop = [&](std::uint32_t start) {
+      f = {ErrorCode::cycle, "the links above frame '" + names_[start] + "' form a loop, looking up '" + names.source +
+                                 "' in '" + names.target + "'"};
+      return false;
+    };
+    thread_local std::vector<Hop> chain;
+    chain.clear();
+    chain.push_back({source, false, Time{0}});
+    for (Hop next{}; up_from(chain.back().frame, next);) {
+      if (chain.size() > links_.size()) return loop(source);
+      chain.push_back(next);
+    }
+    Time lowest = Time::max();
+    std::uint32_t cur = target;
+    for (std::size_t depth = 0;; ++depth) {
+      for (std::size_t i = 0; i < chain.size(); ++i) {
+        if (chain[i].frame != cur) continue;
+        for (std::size_t k = 1; k <= i; ++k) {
+          if (chain[k].moving) {
+            *any_moving = true;
+            lowest = std::min(lowest, chain[k].newest);
+          }
+        }
+        *common = lowest;
+        return true;
+      }
+      Hop next{};
+      if (!up_from(cur, next)) {
+        f = {ErrorCode::disconnected, "frames '" + names.target + "' and '" + names.source + "' are not connected: '" +
+                                          names.target + "' is in the tree of '" + names_[cur] + "', '" + names.source +
+                                          "' in the tree of '" + names_[chain.back().frame] + "'"};
+        return false;
+      }
+      if (depth > links_.size()) return loop(target);
+      if (next.moving) {
+        *any_moving = true;
+        lowest = std::min(lowest, next.newest);
+      }
+      cur = next.frame;
     }
   }
 
@@ -533,7 +611,7 @@ class FrameBuffer {
     // The latest common time (tf2's Time(0)): the smallest newest stamp of the moving links
     // below the lowest common ancestor, found by a walk that composes nothing; then the lookup
     // at that time, or, for static links only, without one.
-    if (!path(ti->second, si->second, nullptr, out, f, &common, &any_moving, false)) return false;
+    if (!latest_along(ti->second, si->second, &common, &any_moving, out, f)) return false;
     if (time_only) {
       out.stamp = any_moving ? common : Time{0};
       out.timeless = !any_moving;
@@ -589,7 +667,10 @@ class FrameBuffer {
       }
     }
     *common = lowest;
-    out.target_from_source = up_target.back().frame_from_start.inverse() * up_source[met_at].frame_from_start;
+    // The chains compose raw products (a walk is a handful of links, each rotation unit to
+    // rounding); the result is renormalised once, as RigidTransform's product would each time.
+    const Transform joined = then(up_target.back().frame_from_start.inverse(), up_source[met_at].frame_from_start);
+    out.target_from_source = {renormalized(joined.rotation), joined.translation};
     if (t != nullptr) {
       out.stamp = *t;
       out.timeless = false;
