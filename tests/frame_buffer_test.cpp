@@ -522,6 +522,8 @@ TEST(FrameBuffer, TheCacheWindowBoundsEachLink) {
     ASSERT_EQ(b.set_transform("odom", "base", ns(k * 10000000LL), ros_pose(k, 0, 0)), Insert::added);
   EXPECT_EQ(b.sample_count("base"), 101U);  // 4.00 s … 5.00 s
   EXPECT_EQ(b.set_transform("odom", "base", 3900ms, ros_pose(0, 0, 0)), Insert::too_old);
+  EXPECT_EQ(b.set_transform("map", "base", 3900ms, ros_pose(0, 0, 0)), Insert::too_old);
+  EXPECT_FALSE(b.frame_exists("map"));  // a refused sample adds no name
   EXPECT_EQ(b.sample_count("base"), 101U);
   EXPECT_EQ(b.set_transform("odom", "base", 4005ms, ros_pose(400.5, 0, 0)), Insert::added);  // inside the window
   EXPECT_EQ(b.can_transform("odom", "base", 3s).why,

@@ -100,26 +100,27 @@ class FrameBuffer {
                                      const Transform& parent_from_child, double tol = default_tolerance<double>()) {
     const Transform pose = checked(parent, child, parent_from_child, tol);
     const std::unique_lock<std::shared_mutex> lock(mutex_);
+    if (const auto known_child = ids_.find(child); known_child != ids_.end()) {
+      // Too old for the window: refused before anything (a new parent's name included) is added.
+      const std::deque<Sample>& s = links_[known_child->second].samples;
+      if (!s.empty() && stamp < s.back().stamp - cache_time_) return Insert::too_old;
+    }
     const auto [parent_id, child_id] = link_ids(parent, child, Link::Kind::moving);
     Link& link = links_[child_id];
     link.kind = Link::Kind::moving;
     std::deque<Sample>& s = link.samples;
-    if (!s.empty() && stamp < s.back().stamp - cache_time_) return Insert::too_old;
-    if (s.empty() || stamp > s.back().stamp) {  // the usual case: a new newest sample
-      s.push_back(Sample{stamp, parent_id, pose});
-      const Time oldest_kept = s.back().stamp - cache_time_;
-      while (s.size() > 1 && s.front().stamp < oldest_kept) s.pop_front();
-      return Insert::added;
-    }
-    auto it = first_not_before(s, stamp);
-    if (it != s.end() && it->stamp == stamp) {
+    Insert result = Insert::added;
+    if (s.empty() || stamp > s.back().stamp) {
+      s.push_back(Sample{stamp, parent_id, pose});  // the usual case: a new newest sample
+    } else if (const auto it = first_not_before(s, stamp); it->stamp == stamp) {
       *it = Sample{stamp, parent_id, pose};
-      return Insert::replaced;
+      result = Insert::replaced;
+    } else {
+      s.insert(it, Sample{stamp, parent_id, pose});
     }
-    s.insert(it, Sample{stamp, parent_id, pose});
     const Time oldest_kept = s.back().stamp - cache_time_;
     while (s.size() > 1 && s.front().stamp < oldest_kept) s.pop_front();
-    return Insert::added;
+    return result;
   }
 
   /// Sets (or updates) the static transform of `child` in `parent`, valid at all times. Throws as
