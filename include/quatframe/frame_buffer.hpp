@@ -22,7 +22,43 @@
 #include "transform.hpp"
 #include "unit_quaternion.hpp"
 
+#if defined(__GLIBC__)
+#include <pthread.h>
+#endif
+
 namespace quatframe {
+
+namespace detail {
+#if defined(__GLIBC__)
+/// A reader-writer lock that prefers writers: once a writer waits, new readers wait behind it, so
+/// that readers looking up continuously cannot hold off a 1 kHz writer (glibc's default rwlock,
+/// under std::shared_mutex, prefers readers). Not recursive: the buffer never takes it twice.
+class ReadWriteLock {
+ public:
+  ReadWriteLock() {
+    pthread_rwlockattr_t attributes{};
+    pthread_rwlockattr_init(&attributes);
+    pthread_rwlockattr_setkind_np(&attributes, PTHREAD_RWLOCK_PREFER_WRITER_NONRECURSIVE_NP);
+    pthread_rwlock_init(&lock_, &attributes);
+    pthread_rwlockattr_destroy(&attributes);
+  }
+  ReadWriteLock(const ReadWriteLock&) = delete;
+  ReadWriteLock& operator=(const ReadWriteLock&) = delete;
+  ReadWriteLock(ReadWriteLock&&) = delete;
+  ReadWriteLock& operator=(ReadWriteLock&&) = delete;
+  ~ReadWriteLock() { pthread_rwlock_destroy(&lock_); }
+  void lock() { pthread_rwlock_wrlock(&lock_); }
+  void unlock() { pthread_rwlock_unlock(&lock_); }
+  void lock_shared() { pthread_rwlock_rdlock(&lock_); }
+  void unlock_shared() { pthread_rwlock_unlock(&lock_); }
+
+ private:
+  pthread_rwlock_t lock_{};
+};
+#else
+using ReadWriteLock = std::shared_mutex;
+#endif
+}  // namespace detail
 
 /// A transform as the buffer returns it: which frames it joins, when it holds, and the transform.
 struct StampedTransform {
@@ -73,8 +109,9 @@ enum class Insert {
 /// Every message names the frames and, for times, the asked time and the data's range.
 ///
 /// Threads: every member function may be called from any number of threads at once. Writers
-/// (set_*, remove_frame, clear) take the buffer's lock exclusively, lookups share it; the lock is
-/// held only inside this class's own code (no user callback runs under it). A lookup sees every
+/// (set_*, remove_frame, clear) take the buffer's lock exclusively, lookups share it; a waiting
+/// writer goes before new readers (with glibc), so continuous lookups cannot starve the writers;
+/// the lock is held only inside this class's own code (no user callback runs under it). A lookup sees every
 /// insert that returned before it started and none that started after it returned.
 class FrameBuffer {
  public:
@@ -99,7 +136,7 @@ class FrameBuffer {
   [[nodiscard]] Insert set_transform(const std::string& parent, const std::string& child, Time stamp,
                                      const Transform& parent_from_child, double tol = default_tolerance<double>()) {
     const Transform pose = checked(parent, child, parent_from_child, tol);
-    const std::unique_lock<std::shared_mutex> lock(mutex_);
+    const std::unique_lock<detail::ReadWriteLock> lock(mutex_);
     if (const auto known_child = ids_.find(child); known_child != ids_.end()) {
       // Too old for the window: refused before anything (a new parent's name included) is added.
       const std::deque<Sample>& s = links_[known_child->second].samples;
@@ -128,7 +165,7 @@ class FrameBuffer {
   void set_static_transform(const std::string& parent, const std::string& child, const Transform& parent_from_child,
                             double tol = default_tolerance<double>()) {
     const Transform pose = checked(parent, child, parent_from_child, tol);
-    const std::unique_lock<std::shared_mutex> lock(mutex_);
+    const std::unique_lock<detail::ReadWriteLock> lock(mutex_);
     const auto [parent_id, child_id] = link_ids(parent, child, Link::Kind::fixed);
     Link& link = links_[child_id];
     link.kind = Link::Kind::fixed;
@@ -139,7 +176,7 @@ class FrameBuffer {
   /// Forgets the link of `child` to its parent (its samples or its static transform); the frame's
   /// name stays known, frames below it keep their links to it. Throws Error(unknown_frame).
   void remove_frame(const std::string& child) {
-    const std::unique_lock<std::shared_mutex> lock(mutex_);
+    const std::unique_lock<detail::ReadWriteLock> lock(mutex_);
     const auto it = ids_.find(child);
     if (it == ids_.end()) ::quatframe::detail::raise(ErrorCode::unknown_frame, "frame '" + child + "' does not exist");
     links_[it->second] = Link{};
@@ -147,29 +184,29 @@ class FrameBuffer {
 
   /// Forgets every link (tf2's clear); the names stay known.
   void clear() {
-    const std::unique_lock<std::shared_mutex> lock(mutex_);
+    const std::unique_lock<detail::ReadWriteLock> lock(mutex_);
     for (Link& link : links_) link = Link{};
   }
 
   /// Whether a transform ever named `name` (as parent or child) since construction.
   [[nodiscard]] bool frame_exists(const std::string& name) const {
-    const std::shared_lock<std::shared_mutex> lock(mutex_);
+    const std::shared_lock<detail::ReadWriteLock> lock(mutex_);
     return ids_.count(name) != 0;
   }
   /// Every name known, in the order they were first met.
   [[nodiscard]] std::vector<std::string> frame_names() const {
-    const std::shared_lock<std::shared_mutex> lock(mutex_);
+    const std::shared_lock<detail::ReadWriteLock> lock(mutex_);
     return names_;
   }
   /// How many samples the link of `name` holds now (0 for a static or no link). Throws Error(unknown_frame).
   [[nodiscard]] std::size_t sample_count(const std::string& name) const {
-    const std::shared_lock<std::shared_mutex> lock(mutex_);
+    const std::shared_lock<detail::ReadWriteLock> lock(mutex_);
     return links_[known(name)].samples.size();
   }
   /// The oldest and newest stamps of the samples of `name`'s link, or nothing for a static or no
   /// link. Throws Error(unknown_frame).
   [[nodiscard]] std::optional<std::pair<Time, Time>> time_range(const std::string& name) const {
-    const std::shared_lock<std::shared_mutex> lock(mutex_);
+    const std::shared_lock<detail::ReadWriteLock> lock(mutex_);
     const std::deque<Sample>& s = links_[known(name)].samples;
     if (s.empty()) return std::nullopt;
     return std::pair<Time, Time>(s.front().stamp, s.back().stamp);
@@ -177,7 +214,7 @@ class FrameBuffer {
   /// The parent of `name` at time `t`, or nothing for a frame without a link then. Throws
   /// Error(unknown_frame).
   [[nodiscard]] std::optional<std::string> parent(const std::string& name, Time t) const {
-    const std::shared_lock<std::shared_mutex> lock(mutex_);
+    const std::shared_lock<detail::ReadWriteLock> lock(mutex_);
     Edge e;
     if (edge(known(name), &t, e) != Step::ok || e.parent == kNone) return std::nullopt;
     return names_[e.parent];
@@ -207,7 +244,7 @@ class FrameBuffer {
                                         Time source_time, const std::string& fixed) const {
     StampedTransform a, b;
     Failure f;
-    const std::shared_lock<std::shared_mutex> lock(mutex_);
+    const std::shared_lock<detail::ReadWriteLock> lock(mutex_);
     if (!resolve_locked(target, fixed, &target_time, a, f) || !resolve_locked(fixed, source, &source_time, b, f)) {
       ::quatframe::detail::raise(f.code, f.message);
     }
@@ -253,7 +290,7 @@ class FrameBuffer {
                                            Time source_time, const std::string& fixed) const {
     StampedTransform a, b;
     Failure f;
-    const std::shared_lock<std::shared_mutex> lock(mutex_);
+    const std::shared_lock<detail::ReadWriteLock> lock(mutex_);
     return answer(
         resolve_locked(target, fixed, &target_time, a, f) && resolve_locked(fixed, source, &source_time, b, f), f);
   }
@@ -267,7 +304,7 @@ class FrameBuffer {
     StampedTransform out;
     Failure f;
     {
-      const std::shared_lock<std::shared_mutex> lock(mutex_);
+      const std::shared_lock<detail::ReadWriteLock> lock(mutex_);
       if (!resolve_locked(target, source, nullptr, out, f, true)) ::quatframe::detail::raise(f.code, f.message);
     }
     if (out.timeless) return std::nullopt;
@@ -582,7 +619,7 @@ class FrameBuffer {
 
   bool resolve(const std::string& target, const std::string& source, const Time* t, StampedTransform& out,
                Failure& f) const {
-    const std::shared_lock<std::shared_mutex> lock(mutex_);
+    const std::shared_lock<detail::ReadWriteLock> lock(mutex_);
     return resolve_locked(target, source, t, out, f);
   }
 
@@ -680,7 +717,7 @@ class FrameBuffer {
   }
 
   Time cache_time_;
-  mutable std::shared_mutex mutex_;
+  mutable detail::ReadWriteLock mutex_;
   std::vector<std::string> names_;
   std::unordered_map<std::string, std::uint32_t> ids_;
   std::vector<Link> links_;
