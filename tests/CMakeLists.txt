@@ -20,6 +20,8 @@ add_executable(quatframe_tests
   so3_test.cpp
   calculus_test.cpp
   typed_calculus_test.cpp
+  se3_test.cpp
+  dual_quaternion_test.cpp
   atan2_test.cpp)
 find_path(QUATFRAME_CERES_JET_DIR ceres/jet.h)
 if(QUATFRAME_CERES_JET_DIR)

@@ -194,6 +194,12 @@ template <typename T>
   return std::pow(11.0L * quatframe::detail::base_epsilon<T>(), 0.2L);
 }
 
+/// atan t / t from t² below log_series_limit: 1 − t²/3 + t⁴/5 − t⁶/7 + t⁸/9.
+template <typename T>
+[[nodiscard]] T atan_over_t(const T& t2) noexcept(quatframe::detail::nothrow_scalar<T>) {
+  return T(1) - t2 * (T(1) / T(3) - t2 * (T(1) / T(5) - t2 * (T(1) / T(7) - t2 / T(9))));
+}
+
 }  // namespace detail
 
 /// Exp(φ): the unit quaternion (cos θ/2, −sin(θ/2)·φ/θ), θ = ‖φ‖, of the frame turned by φ —
@@ -230,7 +236,7 @@ template <typename T>
   const T w2 = w * w;
   if (s2 < quatframe::detail::constant<T>(detail::log_series_limit<T>()) * w2) {
     const T t2 = s2 / w2;  // tan²(θ/2)
-    const T atan_ratio = T(1) - t2 * (T(1) / T(3) - t2 * (T(1) / T(5) - t2 * (T(1) / T(7) - t2 / T(9))));  // atan t / t
+    const T atan_ratio = detail::atan_over_t(t2);
     return (T(-2) * atan_ratio / w) * v;
   }
   const T s = sqrt(s2);

@@ -5,64 +5,37 @@
 
 #include "frame_rotation.hpp"
 #include "frame_vector.hpp"
+#include "rigid_transform.hpp"
+#include "se3.hpp"
 
 namespace quatframe {
 
-/// A rigid transform with its frames known only at run time (the frame graph's currency):
-/// `rotation` is ^From_To q (carries From coordinates to To) and `translation` is the origin of
-/// From written in To, so that a point maps as p_To = R · p_From + translation.
-template <typename T = double>
-struct RigidTransform {
-  Quaternion<T> rotation;
-  Vector3<T> translation = Vector3<T>::Zero();
+/// A twist ξ = (ρ, φ) written in frame F (se3.hpp's convention): the motion of a frame, ρ the
+/// velocity of its origin and φ its rotation vector, both in F's coordinates, for unit time. A
+/// twist of FrameTransform<To, From> is written in To (se3's left form) or From (the right form).
+template <typename F, typename T = double>
+class Twist {
+ public:
+  using frame = F;
+  Twist() = default;
+  Twist(const Direction<F, T>& linear, const Tangent<F, T>& angular) noexcept(detail::nothrow_scalar<T>)
+      : xi_(se3::twist<T>(linear.coords(), angular.coords())) {}
+  /// From (ρ, φ) as one 6-vector, translation first.
+  explicit Twist(const se3::Vector6<T>& xi) noexcept(detail::nothrow_scalar<T>) : xi_(xi) {}
+  [[nodiscard]] Direction<F, T> linear() const noexcept(detail::nothrow_scalar<T>) {
+    return Direction<F, T>(se3::rho(xi_));
+  }
+  [[nodiscard]] Tangent<F, T> angular() const noexcept(detail::nothrow_scalar<T>) {
+    return Tangent<F, T>(se3::phi(xi_));
+  }
+  [[nodiscard]] const se3::Vector6<T>& vector() const noexcept { return xi_; }
+  [[nodiscard]] Twist operator*(const T& s) const noexcept(detail::nothrow_scalar<T>) {
+    return Twist(se3::Vector6<T>(xi_ * s));
+  }
 
-  [[nodiscard]] static RigidTransform identity() noexcept(detail::nothrow_scalar<T>) {
-    return {Quaternion<T>(), Vector3<T>::Zero()};
-  }
-  /// Point: rotate, then translate.
-  [[nodiscard]] Vector3<T> apply_to_point(const Vector3<T>& p_in_From) const noexcept(detail::nothrow_scalar<T>) {
-    return transform(rotation, p_in_From) + translation;
-  }
-  /// Direction: rotate only.
-  [[nodiscard]] Vector3<T> apply_to_direction(const Vector3<T>& d_in_From) const noexcept(detail::nothrow_scalar<T>) {
-    return transform(rotation, d_in_From);
-  }
-  /// To ← From becomes From ← To: rotation conjugated, translation −R⁻¹ · t.
-  [[nodiscard]] RigidTransform inverse() const noexcept(detail::nothrow_scalar<T>) {
-    const Quaternion<T> inv = rotation.conjugate();
-    return {inv, -transform(inv, translation)};
-  }
-  /// The 4×4 homogeneous matrix [^From_To M, t; 0 0 0 1].
-  [[nodiscard]] Eigen::Matrix<T, 4, 4> matrix() const noexcept(detail::nothrow_scalar<T>) {
-    Eigen::Matrix<T, 4, 4> h = Eigen::Matrix<T, 4, 4>::Identity();
-    h.template topLeftCorner<3, 3>() = matrix_from_quaternion(rotation);
-    h.template topRightCorner<3, 1>() = translation;
-    return h;
-  }
+ private:
+  se3::Vector6<T> xi_ = se3::Vector6<T>::Zero();
 };
-
-/// (C ← B) ∘ (B ← A) = C ← A: rotation ^B_C q ⊗ ^A_B q (renormalised, as FrameRotation's
-/// product, so that chains of transforms stay rigid), translation R_CB · t_BA + t_CB.
-template <typename T>
-[[nodiscard]] RigidTransform<T> operator*(const RigidTransform<T>& C_from_B,
-                                          const RigidTransform<T>& B_from_A) noexcept(detail::nothrow_scalar<T>) {
-  return {renormalized(C_from_B.rotation * B_from_A.rotation), C_from_B.apply_to_point(B_from_A.translation)};
-}
-
-/// Validates a homogeneous 4×4 matrix and returns its transform: the last row must be exactly
-/// (0, 0, 0, 1) (Error(not_orthonormal) otherwise — it is no rigid motion), the rotation block
-/// passes check_rotation_matrix, the translation is finite.
-template <typename T>
-[[nodiscard]] RigidTransform<T> rigid_transform_from_matrix(const Eigen::Matrix<T, 4, 4>& h,
-                                                            const T& tol = default_tolerance<T>()) {
-  if (!(h(3, 0) == T(0) && h(3, 1) == T(0) && h(3, 2) == T(0) && h(3, 3) == T(1))) {
-    ::quatframe::detail::raise(ErrorCode::not_orthonormal, "homogeneous matrix's last row is not (0, 0, 0, 1)");
-  }
-  const Matrix3<T> r = h.template topLeftCorner<3, 3>();
-  const Vector3<T> t = h.template topRightCorner<3, 1>();
-  detail::require_finite("translation", t.x(), t.y(), t.z());
-  return {quaternion_from_matrix(r, tol), t};
-}
 
 /// The rigid motion of frame `From` relative to frame `To`: the rotation ^From_To q and the
 /// origin of From written in To. p_To = T · p_From. Frames chain as FrameRotation's do:
@@ -162,6 +135,44 @@ class FrameTransform {
     return {rotation().template minus<F>(x.rotation()), origin() - x.origin()};
   }
 
+  // ---- The calculus on SE(3) (se3.hpp; rotation and translation coupled by the screw) ----
+  // A twist of FrameTransform<To, From> is a Twist<To> (se3's left form: the To frame moved by ξ
+  // written in To) or a Twist<From> (the right form); the twist's frame chooses the form, and a
+  // third frame does not compile. Untyped Jacobians: se3:: with an explicit Perturbation.
+
+  /// To is From moved by the twist ξ (the same numbers in To and From: a twist is unchanged by its
+  /// own motion). se3::exp.
+  template <typename F>
+  [[nodiscard]] static FrameTransform exp(const Twist<F, T>& xi) noexcept(detail::nothrow_scalar<T>) {
+    static_assert(std::is_same_v<F, To> || std::is_same_v<F, From>,
+                  "quatframe: the twist of FrameTransform<To, From> is written in To or From, not in a third frame");
+    return FrameTransform(se3::exp(xi.vector()));
+  }
+  /// The twist that moves From into To, written in F (To or From), ‖φ‖ ∈ [0, π]: se3::log.
+  template <typename F>
+  [[nodiscard]] Twist<F, T> log() const noexcept(detail::nothrow_scalar<T>) {
+    static_assert(std::is_same_v<F, To> || std::is_same_v<F, From>,
+                  "quatframe: the twist of FrameTransform<To, From> is written in To or From, not in a third frame");
+    return Twist<F, T>(se3::log(t_));
+  }
+  /// self ⊕ ξ on SE(3): the To frame moved further by ξ, written in F (To: Exp(ξ)·self; From:
+  /// self·Exp(ξ)).
+  template <typename F>
+  [[nodiscard]] FrameTransform se3_plus(const Twist<F, T>& xi) const noexcept(detail::nothrow_scalar<T>) {
+    return FrameTransform(se3::plus(t_, xi.vector(), detail::tangent_form<To, From, F>()));
+  }
+  /// self ⊖ x on SE(3), written in F: x.se3_plus(self.se3_minus<F>(x)) is self.
+  template <typename F>
+  [[nodiscard]] Twist<F, T> se3_minus(const FrameTransform& x) const noexcept(detail::nothrow_scalar<T>) {
+    return Twist<F, T>(se3::minus(t_, x.t_, detail::tangent_form<To, From, F>()));
+  }
+  /// Ad(self): Twist<From> coordinates to Twist<To> coordinates (se3::adjoint).
+  [[nodiscard]] se3::Matrix6<T> adjoint() const noexcept(detail::nothrow_scalar<T>) { return se3::adjoint(t_); }
+  /// Carries a twist written in From into To coordinates: Ad(self)·ξ.
+  [[nodiscard]] Twist<To, T> operator*(const Twist<From, T>& xi) const noexcept(detail::nothrow_scalar<T>) {
+    return Twist<To, T>(se3::Vector6<T>(se3::adjoint(t_) * xi.vector()));
+  }
+
   /// A point is rotated and translated, a direction only rotated; the vector must be in From.
   template <typename F, typename K>
   [[nodiscard]] FrameVector<To, K, T> operator*(const FrameVector<F, K, T>& v) const
@@ -184,6 +195,15 @@ class FrameTransform {
   explicit FrameTransform(const RigidTransform<T>& t) noexcept(detail::nothrow_scalar<T>) : t_(t) {}
   RigidTransform<T> t_ = RigidTransform<T>::identity();
 };
+
+/// Screw linear interpolation: x0 (s = 0) to x1 (s = 1) at constant twist along the screw of the
+/// shorter turn (se3::sclerp); s outside [0, 1] extrapolates.
+template <typename To, typename From, typename T>
+[[nodiscard]] FrameTransform<To, From, T> sclerp(const FrameTransform<To, From, T>& x0,
+                                                 const FrameTransform<To, From, T>& x1,
+                                                 const T& s) noexcept(detail::nothrow_scalar<T>) {
+  return FrameTransform<To, From, T>::from_rigid_transform(se3::sclerp(x0.rigid_transform(), x1.rigid_transform(), s));
+}
 
 /// A pure rotation moves points and directions alike (the two frames share their origin).
 template <typename To, typename From, typename T, typename F, typename K>
