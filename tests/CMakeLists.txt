@@ -22,6 +22,8 @@ add_executable(quatframe_tests
   typed_calculus_test.cpp
   se3_test.cpp
   dual_quaternion_test.cpp
+  nearest_rotation_test.cpp
+  davenport_test.cpp
   atan2_test.cpp)
 find_path(QUATFRAME_CERES_JET_DIR ceres/jet.h)
 if(QUATFRAME_CERES_JET_DIR)

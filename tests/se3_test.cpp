@@ -3,6 +3,11 @@
 // the group elements and tangent vectors of Sophus's test_se3 and manif's act case, and ScLERP
 // against a screw motion written by hand.
 #include <functional>
+// GCC 12 warns of a use after free inside Eigen's AutoDiffScalar (make_coherent of a fixed and a
+// dynamic derivative vector in atan2); a false positive of the compiler, not of this code.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12
+#pragma GCC diagnostic ignored "-Wuse-after-free"
+#endif
 #include <random>
 #include <vector>
 
@@ -226,10 +231,11 @@ TEST(Se3, OperationJacobiansInBothForms) {
           scaled(xi, 1e-8)));
       (void)se3::log(x, form, j);
       // (Log jumps at θ = π: a difference straddling it is no derivative.)
-      if (se3::phi(xis[i]).norm() < 3.1L)
+      if (se3::phi(xis[i]).norm() < 3.1L) {
         EXPECT_TRUE(near_mat(
             j, numeric_jacobian<6, 6>([&](const V6& d) { return V6(se3::log(se3::plus(x, d, form)) - se3::log(x)); }),
             tol));
+      }
       // plus and minus
       (void)se3::plus(x, xi, form, ja, jb);
       EXPECT_TRUE(near_mat(ja, numeric_jacobian<6, 6>([&](const V6& d) {

@@ -6,6 +6,7 @@
 #include "attitude.hpp"
 #include "axis_angle.hpp"
 #include "conventions.hpp"
+#include "davenport.hpp"
 #include "distance.hpp"
 #include "dual_quaternion.hpp"
 #include "error.hpp"

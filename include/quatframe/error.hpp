@@ -31,6 +31,7 @@ enum class ErrorCode {
   not_increasing,    ///< spline key times that are not strictly increasing
   size_mismatch,     ///< batch arrays (Eigen maps) whose numbers of columns or rows differ
   bad_frame_name,    ///< a frame name the frame buffer refuses: empty, or starting with '/' (as tf2)
+  bad_axes,          ///< Davenport axes that do not decompose every rotation (consecutive ones not perpendicular)
 };
 
 /// Thrown for bad input. `what()` is one sentence that says what was wrong and its value.
@@ -65,6 +66,7 @@ class Error : public std::invalid_argument {
     case ErrorCode::not_increasing: return "not_increasing";
     case ErrorCode::size_mismatch: return "size_mismatch";
     case ErrorCode::bad_frame_name: return "bad_frame_name";
+    case ErrorCode::bad_axes: return "bad_axes";
   }
   return "unknown";
 }

@@ -1,5 +1,5 @@
 // quatframe estimation: rotation averaging (Eigen's eigenvalue solver), Wahba alignment (its
-// SVD) and the C² rotation spline (3×3 block elimination), untyped and typed (frame_estimation.hpp), with
+// SVD), the nearest rotation to a matrix (SVD) and the C² rotation spline (3×3 block elimination), untyped and typed (frame_estimation.hpp), with
 // the core they build on. Header-only; CMake target quatframe::quatframe.
 #pragma once
 
@@ -7,4 +7,5 @@
 #include "averaging.hpp"
 #include "core.hpp"
 #include "frame_estimation.hpp"
+#include "nearest_rotation.hpp"
 #include "spline.hpp"

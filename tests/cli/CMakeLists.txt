@@ -96,7 +96,16 @@ cli_test(bad_zero_quat RC nonzero ERR "^quatframe: quaternion is zero" ARGS conv
 cli_test(bad_nonunit_quat RC nonzero ERR "^quatframe: quaternion norm is 2, not 1" ARGS convert --from quat --to matrix 2 0 0 0)
 cli_test(bad_seed_matrix RC nonzero ERR "^quatframe: matrix has determinant -1: a reflection, not a rotation\n$"
   ARGS convert --from matrix --to quat -- 0 0 -1 1 0 0 0 1 0)
-cli_test(bad_scaled_matrix RC nonzero ERR "^quatframe: matrix is not orthonormal" ARGS convert --from matrix --to quat 2 0 0 0 2 0 0 0 2)
+cli_test(bad_scaled_matrix RC nonzero ERR "^quatframe: matrix is not orthonormal: max.*; --project takes the nearest rotation\n$"
+  ARGS convert --from matrix --to quat 2 0 0 0 2 0 0 0 2)
+# --project: the nearest rotation (SVD) to a scaled or sheared matrix; a mirror is still refused.
+cli_test(project_scaled_matrix RC 0 OUT "^1 0 0 0\n$" ARGS convert --from matrix --to quat --project 2 0 0 0 2 0 0 0 2)
+cli_test(project_sheared_matrix RC 0 OUT "^0.92387953251128(67|68|7) 0 0 -0.38268343236508(98|99|977)[0-9]*\n$"
+  ARGS convert --from matrix --to quat --project 1 2 0 0 1 0 0 0 1)
+cli_test(project_matrix4 RC 0 OUT "^1 2 3 0 0 0 1\n$"
+  ARGS convert --from matrix4 --to xyz-quat --convention ros --project 3 0 0 1 0 3 0 2 0 0 3 3 0 0 0 1)
+cli_test(project_mirror RC nonzero ERR "^quatframe: matrix has determinant -1 .*mirrors a frame"
+  ARGS convert --from matrix --to quat --project 1 0 0 0 1 0 0 0 -1)
 cli_test(bad_zero_axis RC nonzero ERR "^quatframe: axis is \\(0, 0, 0\\)" ARGS convert --from axis-angle --to quat 0 0 0 1)
 cli_test(bad_format RC nonzero ERR "^quatframe: unknown format 'quaternion' for --from" ARGS convert --from quaternion --to quat 1 0 0 0)
 cli_test(bad_sequence RC nonzero ERR "^quatframe: unknown Euler sequence 'zzx'"

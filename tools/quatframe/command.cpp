@@ -83,6 +83,10 @@ void add_rotation_options(CLI::App* app, RotationOptions& o, bool convert) {
   app->add_flag("--normalize", o.numeric.normalize,
                 "Accept any non-zero quaternion or axis and normalise it (as scipy does), instead of requiring unit "
                 "norm to --tolerance");
+  app->add_flag("--project", o.numeric.project,
+                "A matrix input (matrix, matrix4's rotation block) need not be orthonormal: take the rotation nearest "
+                "to it (SVD; a scaled, sheared or drifted matrix, as scipy's from_matrix accepts); a mirror "
+                "(determinant <= 0) is still refused");
   app->add_option("--gimbal-tolerance", o.numeric.gimbal_tolerance,
                   "Report a gimbal lock when the middle Euler angle is this close (radians) to its singular value "
                   "(default 1e-7, scipy's); it changes no angle")

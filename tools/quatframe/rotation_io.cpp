@@ -43,10 +43,20 @@ Quaternion<T> read_quaternion(const Convention& c, const Numeric& o, const T* v)
   return c.active || c.jpl ? frame_from_active(q) : q;
 }
 
-/// ^A_B M from the side's matrix (active: its transpose).
+/// ^A_B q from the side's matrix (active: its transpose), orthonormal to the tolerance or, with
+/// --project, the nearest rotation to any matrix of positive determinant.
 template <typename T>
-Quaternion<T> read_matrix(const Convention& c, const Numeric& o, const Matrix3<T>& m) {
-  return quaternion_from_matrix(c.matrix_active ? Matrix3<T>(m.transpose()) : m, T(o.tolerance));
+Quaternion<T> read_matrix(const Convention& c, const Numeric& o, const Matrix3<T>& written) {
+  const Matrix3<T> m = c.matrix_active ? Matrix3<T>(written.transpose()) : written;
+  if (o.project) return quaternion_from_matrix_projected(m);
+  if (rotation_matrix_problem(m, T(o.tolerance)) == ErrorCode::not_orthonormal) {
+    const T deviation = (m.transpose() * m - Matrix3<T>::Identity()).cwiseAbs().maxCoeff();
+    throw Error(ErrorCode::not_orthonormal,
+                fmt::format("matrix is not orthonormal: max|MᵀM − I| = {} (tolerance {}); --project takes the "
+                            "nearest rotation",
+                            number(Real(deviation)), number(Real(o.tolerance))));
+  }
+  return quaternion_from_matrix(m, T(o.tolerance));
 }
 
 template <typename T>

@@ -62,6 +62,7 @@ struct Numeric {
   bool degrees = false;
   bool normalize = false;  ///< accept any non-zero quaternion (and axis), as scipy does
   bool fast = false;       ///< compute in double instead of long double
+  bool project = false;    ///< a matrix input becomes its nearest rotation (any det > 0 matrix)
 };
 
 /// A rotation ^A_B q with, for the transform forms, B's origin written in A.
