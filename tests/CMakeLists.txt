@@ -24,6 +24,9 @@ add_executable(quatframe_tests
   dual_quaternion_test.cpp
   nearest_rotation_test.cpp
   davenport_test.cpp
+  symmetry_test.cpp
+  time_series_test.cpp
+  align_exact_test.cpp
   atan2_test.cpp)
 find_path(QUATFRAME_CERES_JET_DIR ceres/jet.h)
 if(QUATFRAME_CERES_JET_DIR)

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,6 +69,48 @@ struct Alignment {
   std::optional<Matrix3<T>> covariance;
 };
 
+namespace detail {
+/// align_directions with pair `exact` held exactly (its weight +∞, scipy 1.11's primary vector):
+/// M·a_e ∥ b_e, and the turn θ about b_e that best fits the others, maximising
+/// Σ wᵢ bᵢ·R(θ)cᵢ with cᵢ = M₁aᵢ (M₁ the minimal rotation of the exact pair, R(θ) the active turn
+/// about n = b_e/‖b_e‖): θ = atan2(Σ wᵢ bᵢ·(n × cᵢ), Σ wᵢ (bᵢ·cᵢ − (n·bᵢ)(n·cᵢ))).
+template <typename T>
+[[nodiscard]] Alignment<T> align_about_exact_pair(const std::vector<Vector3<T>>& a_in_A,
+                                                  const std::vector<Vector3<T>>& b_in_B, const std::vector<T>& weights,
+                                                  std::size_t exact) {
+  using std::atan2;
+  using std::sqrt;
+  const std::size_t n = a_in_A.size();
+  const Quaternion<T> q1 = minimal_rotation(a_in_A[exact], b_in_B[exact]);  // throws for zero directions
+  const Matrix3<T> m1 = matrix_from_quaternion(q1);
+  const Vector3<T> axis = unit_direction(b_in_B[exact]);
+  T sine = T(0), cosine = T(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == exact) continue;
+    const Vector3<T> c = m1 * a_in_A[i];
+    const Vector3<T>& b = b_in_B[i];
+    sine += weights[i] * b.dot(cross(axis, c));
+    cosine += weights[i] * (b.dot(c) - axis.dot(b) * axis.dot(c));
+  }
+  Alignment<T> result;
+  // Every other pair on the exact pair's line (or none, or all of zero weight): any turn about it
+  // fits as well; the minimal rotation is returned.
+  const T scale = std::abs(sine) + std::abs(cosine);
+  result.unique = scale > T(0);
+  const T theta = result.unique ? atan2(sine, cosine) : T(0);
+  // The active turn by θ about n is the frame rotation so3-sense Exp(−θn): (cos θ/2, sin(θ/2)·n).
+  const Quaternion<T> turn(std::cos(theta / T(2)), Vector3<T>(std::sin(theta / T(2)) * axis));
+  result.rotation = canonical(renormalized(turn * q1));
+  const Matrix3<T> m = matrix_from_quaternion(result.rotation);
+  T sum = T(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i != exact) sum += weights[i] * (b_in_B[i] - m * a_in_A[i]).squaredNorm();
+  }
+  result.rssd = sqrt(sum);  // the exact pair's residual (its length difference, if any) left out
+  return result;
+}
+}  // namespace detail
+
 /// Wahba's problem: the frame rotation ^A_B q that best carries the directions aᵢ seen in frame
 /// A onto the same directions bᵢ seen in frame B, minimising Σ wᵢ‖bᵢ − M(q)·aᵢ‖² (weights empty:
 /// all 1). The vectors are used as given: pass unit vectors for pure directions (longer ones
@@ -75,6 +118,9 @@ struct Alignment {
 /// correction that keeps det M = +1; exact for two or more non-parallel pairs, and the minimal
 /// rotation (unique = false) when all pairs are parallel or there is one pair, including
 /// antiparallel a and b (where scipy 1.13 returned the identity, scipy issue #20660).
+/// One weight may be +∞ (scipy 1.11's primary vector): that pair is then held exactly (M·a ∥ b)
+/// and the others fitted by the turn about it that minimises their loss (`unique` false when no
+/// other pair fixes that turn); `rssd` then leaves the exact pair out and `covariance` is empty.
 /// Throws Error(too_few) for no pairs, mismatched counts or an all-zero total weight,
 /// Error(non_finite) for NaN/Inf, Error(bad_weight) for a negative weight, Error(zero_norm) when
 /// every weighted pair is zero.
@@ -89,6 +135,29 @@ template <typename T>
     ::quatframe::detail::raise(ErrorCode::too_few, std::to_string(n) + " directions in A, " +
                                                        std::to_string(b_in_B.size()) + " in B and " +
                                                        std::to_string(weights.size()) + " weights");
+  }
+  std::size_t infinite = n;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    if (weights[i] == std::numeric_limits<T>::infinity()) {
+      if (infinite != n) {
+        ::quatframe::detail::raise(ErrorCode::bad_weight, "weights of pairs " + std::to_string(infinite + 1) +
+                                                              " and " + std::to_string(i + 1) +
+                                                              " are both infinite: at most one pair is held exactly");
+      }
+      infinite = i;
+    }
+  }
+  if (infinite != n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto where = [i] { return " of pair " + std::to_string(i + 1); };
+      detail::require_finite(("direction in A" + where()).c_str(), a_in_A[i].x(), a_in_A[i].y(), a_in_A[i].z());
+      detail::require_finite(("direction in B" + where()).c_str(), b_in_B[i].x(), b_in_B[i].y(), b_in_B[i].z());
+      if (i != infinite && (!detail::is_finite(weights[i]) || weights[i] < T(0))) {
+        ::quatframe::detail::raise(ErrorCode::bad_weight,
+                                   "weight" + where() + " is " + detail::str(weights[i]) + ", not a finite number ≥ 0");
+      }
+    }
+    return detail::align_about_exact_pair(a_in_A, b_in_B, weights, infinite);
   }
   Matrix3<T> attitude_profile = Matrix3<T>::Zero();  // B = Σ w b aᵀ
   T total = T(0);

@@ -21,6 +21,7 @@
 #include "rodrigues.hpp"
 #include "se3.hpp"
 #include "so3.hpp"
+#include "symmetry.hpp"
 #include "tolerance.hpp"
 #include "transform.hpp"
 #include "unit_quaternion.hpp"

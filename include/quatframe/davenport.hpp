@@ -22,8 +22,6 @@
 #include <cmath>
 #include <string>
 
-#include <Eigen/Geometry>  // cross products
-
 #include "axis_angle.hpp"
 #include "euler.hpp"
 #include "so3.hpp"
@@ -96,7 +94,7 @@ template <typename T>
                       detail::str(T(axes[0].dot(axes[1]))) + " and " + detail::str(T(axes[2].dot(axes[1]))) +
                       "), or not every rotation has angles about them");
   }
-  Vector3<T> nc = n1.cross(n2);
+  Vector3<T> nc = detail::cross(n1, n2);
   T lambda = atan2(n3.dot(nc), n3.dot(n1));
   const bool flipped = lambda < T(0);  // the other set, matching the Euler angles' ranges (as scipy)
   if (flipped) {

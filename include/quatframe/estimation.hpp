@@ -7,5 +7,6 @@
 #include "averaging.hpp"
 #include "core.hpp"
 #include "frame_estimation.hpp"
+#include "time_series.hpp"
 #include "nearest_rotation.hpp"
 #include "spline.hpp"

@@ -308,7 +308,7 @@ template <typename T>
                                      Perturbation form) noexcept(quatframe::detail::nothrow_scalar<T>) {
   const Vector3<T> yv = y.vec();
   const Vector3<T> xv = x.vec();
-  const Vector3<T> c = form == Perturbation::left ? yv.cross(xv) : xv.cross(yv);
+  const Vector3<T> c = form == Perturbation::left ? quatframe::detail::cross(yv, xv) : quatframe::detail::cross(xv, yv);
   return Quaternion<T>(y.w() * x.w() + yv.dot(xv), Vector3<T>((x.w() * yv - y.w() * xv) - c));
 }
 }  // namespace detail

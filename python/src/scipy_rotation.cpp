@@ -550,6 +550,12 @@ py::tuple align_vectors(const py::object& a_in, const py::object& b_in, const py
     in_b[i] = Vector3<double>(b.data()[3 * i], b.data()[3 * i + 1], b.data()[3 * i + 2]);
     in_a[i] = Vector3<double>(a.data()[3 * i], a.data()[3 * i + 1], a.data()[3 * i + 2]);
   }
+  if (return_sensitivity) {
+    for (const double w : weights) {
+      // As scipy 1.11: an infinite weight holds its pair exactly, and then has no sensitivity.
+      if (std::isinf(w)) throw py::value_error("Cannot return sensitivity matrix with an infinite weight");
+    }
+  }
   const Alignment<double> fit = align_directions(in_b, in_a, weights);
   if (!fit.unique) {
     if (PyErr_WarnEx(PyExc_UserWarning,

@@ -129,6 +129,25 @@ def test_align_vectors_matches_scipy_with_weights_and_sensitivity():
     np.testing.assert_allclose(ours[2], theirs[2], rtol=1e-10, atol=1e-14)
 
 
+def test_align_vectors_with_an_infinite_weight_holds_that_pair():
+    # scipy 1.11's primary vector (scipy 1.10 has no such case to run beside): the pair of infinite
+    # weight is aligned exactly, and no turn about it fits the others better.
+    a = rng.normal(size=(6, 3))
+    truth = SR.from_quat(random_quats(1)[0])
+    b = truth.inv().apply(a) + 1e-2 * rng.normal(size=(6, 3))
+    w = np.ones(6)
+    w[1] = np.inf
+    rot, rssd = QR.align_vectors(a, b, w)
+    np.testing.assert_allclose(rot.apply(b[1]) / np.linalg.norm(b[1]), a[1] / np.linalg.norm(a[1]), atol=1e-15)
+    loss = lambda r: np.sum(np.delete(w, 1) * (np.delete(a, 1, 0) - r.apply(np.delete(b, 1, 0)))**2)
+    assert abs(np.sqrt(loss(rot)) - rssd) < 1e-14
+    axis = a[1] / np.linalg.norm(a[1])
+    for t in np.linspace(-np.pi, np.pi, 721):
+        assert loss(rot) <= loss(SR.from_rotvec(t * axis) * SR.from_quat(rot.as_quat())) + 1e-12
+    with pytest.raises(ValueError, match="infinite weight"):
+        QR.align_vectors(a, b, w, return_sensitivity=True)
+
+
 def test_antiparallel_alignment_gives_an_exact_half_turn():
     # One antiparallel pair: every half turn about an axis normal to it fits exactly. scipy 1.10
     # warns and returns one of them; quatframe returns the minimal one, also with the warning.

@@ -98,6 +98,24 @@ cli_test(bad_seed_matrix RC nonzero ERR "^quatframe: matrix has determinant -1: 
   ARGS convert --from matrix --to quat -- 0 0 -1 1 0 0 0 1 0)
 cli_test(bad_scaled_matrix RC nonzero ERR "^quatframe: matrix is not orthonormal: max.*; --project takes the nearest rotation\n$"
   ARGS convert --from matrix --to quat 2 0 0 0 2 0 0 0 2)
+# unflip: continuous signs (comments pass through); a CSV log's other fields and header names kept.
+cli_test(unflip RC 0 STDIN unflip.txt EXACT unflip.out ARGS unflip)
+cli_test(unflip_csv RC 0 STDIN unflip.csv EXACT unflip_csv.out ARGS unflip --columns 2-5 --header)
+cli_test(unflip_json RC 0 STDIN unflip.txt OUT "^[{]\"flipped\":false,\"quat\":\\[1.0,0.0,0.0,0.0\\][}]\n[{]\"flipped\":true," ARGS unflip --json)
+cli_test(unflip_not_quat RC 2 ERR "^quatframe: unflip works on quaternions" ARGS unflip --format matrix)
+# rates: B turning about z at 0.5 rad/s on uneven steps, one sample's sign flipped: 0 0 0.5 in B
+# at every sample (to rounding), acceleration 0 (to rounding); bad times and too few samples named.
+set(HALF "0\\.(5|5000000000000[0-9]*|4999999999999[0-9]*)")
+set(TINY "-?([0-9.]+e-1[5-9]|0)")
+# (CMake's regular expressions hold at most 9 groups: the five lines are checked in three tests.)
+cli_test(rates RC 0 STDIN rates.txt OUT "^0 0 0 ${HALF} 0 0 ${TINY}\n0\\.1 0 0 ${HALF} 0 0 ${TINY}\n" ARGS rates)
+cli_test(rates_middle RC 0 STDIN rates.txt OUT "\n0\\.3 0 0 ${HALF} 0 0 ${TINY}\n0\\.35 " ARGS rates)
+cli_test(rates_end RC 0 STDIN rates.txt OUT "\n0\\.35 0 0 ${HALF} 0 0 ${TINY}\n0\\.5 0 0 ${HALF} 0 0 ${TINY}\n$" ARGS rates)
+cli_test(rates_degrees RC 0 STDIN rates.txt OUT "^0 0 0 28\\.6478897565411[0-9]* " ARGS rates --degrees --in A)
+cli_test(rates_json RC 0 STDIN rates.txt OUT "\"angular_velocity\":\\[0.0,0.0,${HALF}\\],\"frame\":\"B\"" ARGS rates --json)
+cli_test(rates_bad_time RC 1 STDIN rates_bad.txt ERR "^quatframe: line 3: time 0.1 is not after the one before \\(0.2\\)\n$" ARGS rates)
+cli_test(rates_too_few RC 1 STDIN rates_two.txt ERR "^quatframe: rates need at least 3 samples \\(second-order differences\\), got 2\n$" ARGS rates)
+cli_test(rates_bad_in RC 2 ERR "^quatframe: --in takes A \\(the reference frame\\) or B" ARGS rates --in body)
 # --project: the nearest rotation (SVD) to a scaled or sheared matrix; a mirror is still refused.
 cli_test(project_scaled_matrix RC 0 OUT "^1 0 0 0\n$" ARGS convert --from matrix --to quat --project 2 0 0 0 2 0 0 0 2)
 cli_test(project_sheared_matrix RC 0 OUT "^0.92387953251128(67|68|7) 0 0 -0.38268343236508(98|99|977)[0-9]*\n$"

@@ -8,7 +8,7 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in ${CMAKE_CURRENT_BINARY
 # One file per subcommand, each registering its options and its callback (command.hpp).
 add_library(quatframe_tool_core STATIC
   text.cpp output.cpp record.cpp stream.cpp rotation_io.cpp command.cpp
-  example.cpp convert.cpp frames.cpp slerp.cpp mean.cpp align.cpp compose.cpp inverse.cpp relative.cpp apply.cpp)
+  example.cpp convert.cpp frames.cpp slerp.cpp mean.cpp align.cpp compose.cpp inverse.cpp relative.cpp apply.cpp series.cpp)
 target_include_directories(quatframe_tool_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatframe_tool_core PUBLIC quatframe::quatframe quatframe::batch quatframe::frames_file fmt::fmt
   nlohmann_json::nlohmann_json CLI11::CLI11)

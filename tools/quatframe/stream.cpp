@@ -114,7 +114,13 @@ std::size_t stream_records(std::istream& in, Output& out, const StreamOptions& o
     if (o.mode != Mode::json) {
       const char d = o.delimiter != 0 ? o.delimiter : delimiter_of(split);
       std::string& text = out.text();
-      if (columns) {
+      if (columns && o.keep_header_names) {
+        // The results are the picked fields themselves (changed in value only): their names stay.
+        std::vector<std::string> picked;
+        for (std::size_t c : o.columns) picked.push_back(header_names[c - 1]);
+        replace_columns(header_names, o.columns, picked, out_fields);
+        append_joined(text, out_fields, d);
+      } else if (columns) {
         replace_columns(header_names, o.columns, names, out_fields);
         append_joined(text, out_fields, d);
       } else {

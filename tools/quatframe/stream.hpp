@@ -38,6 +38,9 @@ struct StreamOptions {
   bool header = false;
   /// A bad line gets a marker line in its place and the stream goes on (exit 1 at the end).
   bool keep_going = false;
+  /// With --columns and a header, the result fields keep the picked columns' header names (for a
+  /// command whose results are those fields changed in value only, as unflip's).
+  bool keep_header_names = false;
 };
 
 /// Computes the record of one line from its numbers; throws InputError / quatframe::Error.

@@ -14,6 +14,14 @@
 
 namespace quatframe::detail {
 
+/// a × b of two 3-vectors, written out: Eigen's cross() needs its Geometry module, which brings
+/// SVD into the translation unit (core.hpp stays without it).
+template <typename T>
+[[nodiscard]] Eigen::Matrix<T, 3, 1> cross(const Eigen::Matrix<T, 3, 1>& a, const Eigen::Matrix<T, 3, 1>& b) {
+  return Eigen::Matrix<T, 3, 1>(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(),
+                                a.x() * b.y() - a.y() * b.x());
+}
+
 /// True for the scalar types whose arithmetic cannot throw (the built-in floating types): the
 /// functions that validate nothing are noexcept(nothrow_scalar<T>). An automatic-differentiation
 /// scalar may allocate (AutoDiffScalar with dynamic derivatives), so it gets no promise.
