@@ -2,7 +2,7 @@
 # and writes the table; the test suite only runs each benchmark once, briefly, to prove it works).
 find_package(benchmark REQUIRED)
 find_package(glm QUIET)
-add_executable(quatframe_benchmarks bench.cpp)
+add_executable(quatframe_benchmarks bench.cpp se3_bench.cpp)
 target_link_libraries(quatframe_benchmarks PRIVATE quatframe::quatframe quatframe::batch benchmark::benchmark)
 # The old header-only batch kernels (legacy/batch_v0.hpp) used SLEEF through its own header.
 target_compile_definitions(quatframe_benchmarks PRIVATE QUATFRAME_HAVE_SLEEF=1)

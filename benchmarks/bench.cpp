@@ -14,11 +14,13 @@
 #include <glm/ext/quaternion_exponential.hpp>
 #include <quatframe/quatframe.hpp>
 
+#include "bench_util.hpp"
+
 #include "legacy/batch_v0.hpp"
 
 namespace {
 
-constexpr int kPool = 256;
+using quatframe_bench::kPool;
 
 template <typename T>
 struct Pool {
@@ -62,13 +64,7 @@ const Pool<T>& pool() {
   return p;
 }
 
-template <typename F>
-void throughput(benchmark::State& state, F&& f) {
-  for (auto _ : state) {
-    for (int i = 0; i < kPool; ++i) benchmark::DoNotOptimize(f(i));
-  }
-  state.SetItemsProcessed(state.iterations() * kPool);
-}
+using quatframe_bench::throughput;
 
 // ---- quaternion product ----
 template <typename T> void product_quatframe(benchmark::State& s) { const auto& P = pool<T>(); throughput(s, [&](int i) { return P.q[i] * P.p[i]; }); }

@@ -14,10 +14,10 @@
 
 namespace {
 
-using quatframe::Quaternion;
 using qf_test::code_of;
 using qf_test::near_mat;
 using qf_test::same_rotation;
+using quatframe::Quaternion;
 using V3 = Eigen::Vector3d;
 const double inf = std::numeric_limits<double>::infinity();
 
@@ -82,7 +82,9 @@ TEST(AlignExact, DegenerateAndBadInput) {
   EXPECT_TRUE(near_mat(quatframe::matrix_from_quaternion(r.rotation) * a[0], b[0], 1e-15));
   EXPECT_EQ(code_of([&] { (void)quatframe::align_directions(a, b, {inf, inf}); }), quatframe::ErrorCode::bad_weight);
   EXPECT_EQ(code_of([&] { (void)quatframe::align_directions(a, b, {inf, -1.0}); }), quatframe::ErrorCode::bad_weight);
-  EXPECT_EQ(code_of([&] { (void)quatframe::align_directions({V3(0, 0, 0), V3(1, 0, 0)}, b, {inf, 1.0}); }),
+  EXPECT_EQ(code_of([&] {
+              (void)quatframe::align_directions({V3(0, 0, 0), V3(1, 0, 0)}, b, {inf, 1.0});
+            }),
             quatframe::ErrorCode::zero_norm);
 }
 

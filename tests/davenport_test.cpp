@@ -129,18 +129,7 @@ TEST(Davenport, ScipyDegenerateCasesReportTheLockAndRebuildTheRotation) {
   EXPECT_NEAR(locked.angles(0), 0.7, 1e-15);
 }
 
-TEST(Davenport, RefusesAxesThatDoNotDecomposeEveryRotation) {
-  // scipy's test_from_davenport_invalid_input axes: ez, ey, (0, 1, 1) — here normalised, since
-  // quatframe requires unit axes.
-  const Axes bad = {V3(0, 0, 1), V3(0, 1, 0), V3(0, 1, 1).normalized()};
-  const Quaternion<double> q = quatframe::quaternion_from_davenport(bad, V3(0.1, 0.2, 0.3), EulerFrame::extrinsic);
-  EXPECT_EQ(code_of([&] { (void)quatframe::davenport_from_quaternion(bad, q, EulerFrame::extrinsic); }),
-            quatframe::ErrorCode::bad_axes);
-  try {
-    (void)quatframe::davenport_from_quaternion(bad, q, EulerFrame::extrinsic);
-  } catch (const quatframe::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("perpendicular"), std::string::npos) << e.what();
-  }
+TEST(Davenport, RefusesBadAxes) {
   const Axes not_unit = {V3(0, 0, 1), V3(0, 2, 0), V3(1, 0, 0)};
   EXPECT_EQ(code_of([&] { (void)quatframe::quaternion_from_davenport(not_unit, V3(0, 0, 0), EulerFrame::extrinsic); }),
             quatframe::ErrorCode::not_unit);
@@ -148,6 +137,59 @@ TEST(Davenport, RefusesAxesThatDoNotDecomposeEveryRotation) {
   EXPECT_EQ(
       code_of([&] { (void)quatframe::quaternion_from_davenport(fine, V3(0, std::nan(""), 0), EulerFrame::extrinsic); }),
       quatframe::ErrorCode::non_finite);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Davenport, AxesNotPerpendicularReachSomeRotations) {
+  // The middle axis at 60° and 110° from the others: the angles rebuild the rotation for every
+  // reachable one (those made from such turns), in both frames; a rotation out of reach is refused.
+  std::mt19937_64 gen(21);
+  std::uniform_real_distribution<double> u(-pi, pi);
+  const Axes axes = {V3(1, 0, 0), V3(std::cos(pi / 3), std::sin(pi / 3), 0), V3(std::cos(1.9), 0, std::sin(1.9))};
+  int locked = 0;
+  for (EulerFrame frame : {EulerFrame::intrinsic, EulerFrame::extrinsic}) {
+    for (int i = 0; i < 500; ++i) {
+      const V3 angles(u(gen), u(gen), u(gen));
+      const Quaternion<double> q = quatframe::quaternion_from_davenport(axes, angles, frame);
+      const auto back = quatframe::davenport_from_quaternion(axes, q, frame);
+      EXPECT_TRUE(same_rotation(quatframe::quaternion_from_davenport(axes, back.angles, frame), q, 1e-12))
+          << angles.transpose() << " → " << back.angles.transpose();
+      locked += back.gimbal_lock;
+    }
+  }
+  // At an end of the middle angle's range (where u1·Rot(u2, β)·u3 is extreme, so two values of β
+  // merge: β = atan2(u1·(u2 × u3), u1·u3 − (u1·u2)(u2·u3)) for the intrinsic order) the lock is
+  // reported, and the rotation still rebuilds.
+  const V3 u1 = axes[0], u2 = axes[1].normalized(), u3 = axes[2];
+  const double end = std::atan2(u1.dot(u2.cross(u3)), u1.dot(u3) - u1.dot(u2) * u2.dot(u3));
+  const Quaternion<double> lock = quatframe::quaternion_from_davenport(axes, V3(0.4, end, -0.7), EulerFrame::intrinsic);
+  const auto at = quatframe::davenport_from_quaternion(axes, lock, EulerFrame::intrinsic);
+  EXPECT_TRUE(at.gimbal_lock);
+  EXPECT_NEAR(at.angles(1), end, 1e-7);
+  EXPECT_TRUE(same_rotation(quatframe::quaternion_from_davenport(axes, at.angles, EulerFrame::intrinsic), lock, 1e-12));
+  EXPECT_LT(locked, 10);
+  // A half turn about the third axis's normal in the first two's plane is out of reach here.
+  int refused = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Quaternion<double> q = quatframe::random_rotation<double>(gen).normalized();
+    try {
+      (void)quatframe::davenport_from_quaternion(axes, q, EulerFrame::intrinsic);
+    } catch (const quatframe::Error& e) {
+      EXPECT_EQ(e.code(), quatframe::ErrorCode::singular);
+      ++refused;
+    }
+  }
+  EXPECT_GT(refused, 0);  // not every rotation has angles about these axes
+  EXPECT_LT(refused, 200);
+  // Parallel first and second axes are refused.
+  const Axes parallel = {V3(0, 0, 1), V3(0, 0, 1), V3(1, 0, 0)};
+  EXPECT_EQ(code_of([&] {
+              (void)quatframe::davenport_from_quaternion(parallel, Quaternion<double>(), EulerFrame::intrinsic);
+            }),
+            quatframe::ErrorCode::bad_axes);
 }
 
 }  // namespace

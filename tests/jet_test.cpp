@@ -147,3 +147,33 @@ TEST(Jet, SplineAndMatrixConversionsDifferentiateAsCentralDifferences) {
 }
 
 }  // namespace
+
+namespace {
+
+using J6 = ceres::Jet<double, 6>;
+
+TEST(Jet, Se3JacobiansAreTheDerivativesOfExp) {
+  // Jr and Jl of SE(3) against Jet's derivative of Exp(ξ + δ) ⊖ Exp(ξ) at δ = 0, the identity included.
+  using V6 = Eigen::Matrix<double, 6, 1>;
+  using V6J = Eigen::Matrix<J6, 6, 1>;
+  const std::vector<V6> cases = {V6::Zero(), (V6() << 1e-9, 0, 2e-9, -1e-9, 3e-9, 0).finished(),
+                                 (V6() << 0.4, -1.0, 2.0, 0.3, -1.2, 0.5).finished(),
+                                 (V6() << -3.0, 0.5, 1.0, 2.9, 0.1, -0.4).finished()};
+  for (const V6& xi : cases) {
+    for (so3::Perturbation form : forms) {
+      V6J x, d;
+      for (int k = 0; k < 6; ++k) {
+        x(k) = J6(xi(k));
+        d(k) = J6(0.0, k);
+      }
+      const V6J out = se3::minus(se3::exp(V6J(x + d)), se3::exp(x), form);
+      Eigen::Matrix<double, 6, 6> jac;
+      for (int r = 0; r < 6; ++r) jac.row(r) = out(r).v.transpose();
+      const Eigen::Matrix<double, 6, 6> want =
+          form == so3::Perturbation::right ? se3::right_jacobian(xi) : se3::left_jacobian(xi);
+      EXPECT_TRUE(near_mat(jac, want, 1e-12 * (1 + xi.norm()))) << xi.transpose();
+    }
+  }
+}
+
+}  // namespace

@@ -140,8 +140,8 @@ template <typename T>
   for (std::size_t i = 0; i < weights.size(); ++i) {
     if (weights[i] == std::numeric_limits<T>::infinity()) {
       if (infinite != n) {
-        ::quatframe::detail::raise(ErrorCode::bad_weight, "weights of pairs " + std::to_string(infinite + 1) +
-                                                              " and " + std::to_string(i + 1) +
+        ::quatframe::detail::raise(ErrorCode::bad_weight, "weights of pairs " + std::to_string(infinite + 1) + " and " +
+                                                              std::to_string(i + 1) +
                                                               " are both infinite: at most one pair is held exactly");
       }
       infinite = i;

@@ -64,7 +64,14 @@ template <typename T>
 template <typename T>
 [[nodiscard]] Vector3<T> transform_point(const DualQuaternion<T>& d,
                                          const Vector3<T>& p) noexcept(detail::nothrow_scalar<T>) {
-  return rigid_transform_from(d).apply_to_point(p);
+  // M(r)·p = p + 2 r_w (r_v × p) + 2 r_v × (r_v × p) and the translation 2·vec(dual ⊗ real*) =
+  // 2(r_w d_v − d_w r_v + r_v × d_v) share their cross products with r_v:
+  // p + 2(r_v × (r_v × p + r_w p + d_v) + r_w d_v − d_w r_v).
+  const Vector3<T> rv = d.real.vec();
+  const Vector3<T> dv = d.dual.vec();
+  const T rw = d.real.w();
+  const Vector3<T> inner = detail::cross(rv, p) + rw * p + dv;
+  return p + T(2) * (detail::cross(rv, inner) + rw * dv - d.dual.w() * rv);
 }
 
 /// The nearest unit dual quaternion: real/‖real‖, and dual/‖real‖ less its component along real

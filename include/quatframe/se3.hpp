@@ -154,7 +154,13 @@ template <typename T>
 template <typename T>
 [[nodiscard]] RigidTransform<T> exp(const Vector6<T>& xi) noexcept(quatframe::detail::nothrow_scalar<T>) {
   const Vector3<T> p = phi(xi);
-  return {so3::exp(p), Vector3<T>(-(so3::left_jacobian(p) * rho(xi)))};
+  const Vector3<T> r = rho(xi);
+  const T x = p.squaredNorm();
+  // −Jl(φ)·ρ = −(ρ − a φ×ρ + b φ×(φ×ρ)), without forming the matrix.
+  const Vector3<T> pr = quatframe::detail::cross(p, r);
+  const Vector3<T> ppr = quatframe::detail::cross(p, pr);
+  const Vector3<T> t = so3::detail::one_minus_cos_over_sq(x) * pr - r - so3::detail::theta_minus_sin_over_cube(x) * ppr;
+  return {so3::exp(p), t};
 }
 
 /// Log(x): the twist ξ with Exp(ξ) = x and ‖φ‖ ∈ [0, π] (φ = so3::log of the rotation, the same
@@ -162,7 +168,12 @@ template <typename T>
 template <typename T>
 [[nodiscard]] Vector6<T> log(const RigidTransform<T>& x) noexcept(quatframe::detail::nothrow_scalar<T>) {
   const Vector3<T> p = so3::log(x.rotation);
-  return twist<T>(-(so3::left_jacobian_inverse(p) * x.translation), p);
+  const Vector3<T>& t = x.translation;
+  // −Jl(φ)⁻¹·t = −(t + ½ φ×t + c φ×(φ×t)), without forming the matrix.
+  const Vector3<T> pt = quatframe::detail::cross(p, t);
+  const Vector3<T> ppt = quatframe::detail::cross(p, pt);
+  const T c = so3::detail::inverse_jacobian_coefficient(T(p.squaredNorm()));
+  return twist<T>(Vector3<T>(-t - pt / T(2) - c * ppt), p);
 }
 
 /// The adjoint Ad(x) = [[M, [t]×·M]; [0, M]]: Exp(Ad(x)·ξ) = x·Exp(ξ)·x⁻¹. It turns a right-form

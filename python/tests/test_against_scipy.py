@@ -139,7 +139,7 @@ def test_align_vectors_with_an_infinite_weight_holds_that_pair():
     w[1] = np.inf
     rot, rssd = QR.align_vectors(a, b, w)
     np.testing.assert_allclose(rot.apply(b[1]) / np.linalg.norm(b[1]), a[1] / np.linalg.norm(a[1]), atol=1e-15)
-    loss = lambda r: np.sum(np.delete(w, 1) * (np.delete(a, 1, 0) - r.apply(np.delete(b, 1, 0)))**2)
+    loss = lambda r: np.sum(np.delete(w, 1)[:, None] * (np.delete(a, 1, 0) - r.apply(np.delete(b, 1, 0)))**2)
     assert abs(np.sqrt(loss(rot)) - rssd) < 1e-14
     axis = a[1] / np.linalg.norm(a[1])
     for t in np.linspace(-np.pi, np.pi, 721):

@@ -7,6 +7,7 @@
 //   accuracy [--samples N] [--markdown FILE] [--check]
 //
 // --check exits 1 when a case exceeds its bound: the regression test runs it (tests/CMakeLists).
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -213,7 +214,8 @@ std::vector<Case> cases() {
                  euler_from_quaternions(q8, a8, 8, seq, f);
                  double worst = 0;
                  for (int k = 0; k < 8; ++k) {
-                   const auto r = euler_from_quaternion(wide(Qd(q8[4 * k], q8[4 * k + 1], q8[4 * k + 2], q8[4 * k + 3])), seq, f);
+                   const auto r =
+                       euler_from_quaternion(wide(Qd(q8[4 * k], q8[4 * k + 1], q8[4 * k + 2], q8[4 * k + 3])), seq, f);
                    for (int i = 0; i < 3; ++i) worst = std::max(worst, angle_error(a8[3 * k + i], r.angles(i)));
                  }
                  return worst;
@@ -303,6 +305,98 @@ std::vector<Case> cases() {
                [] {
                  const Qd a = random_unit(), b = random_unit();
                  return angle_error(angular_distance(a, b), angular_distance(wide(a), wide(b)));
+               },
+               ""});
+  // ---- SE(3), dual quaternions, the nearest rotation, Davenport angles, powers ----
+  const auto random_twist = [](double max_angle, double min_angle) {
+    const double angle = min_angle > 0 ? log_uniform(min_angle, max_angle) : uniform(0, max_angle);
+    return se3::twist<double>(Vd(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)), Vd(angle * random_axis()));
+  };
+  c.push_back({"SE(3) Exp, random (‖φ‖ < π, ‖ρ‖ ≤ √3)", "abs", 8,
+               [=] {
+                 const se3::Vector6<double> xi = random_twist(kPi, 0);
+                 return abs_error(se3::exp(xi).matrix(), se3::exp(se3::Vector6<LD>(xi.cast<LD>())).matrix());
+               },
+               "the 4×4 matrix"});
+  c.push_back({"SE(3) Exp, tiny (‖φ‖ 1e-12 to 1e-6 rad)", "abs", 4,
+               [=] {
+                 const se3::Vector6<double> xi = random_twist(1e-6, 1e-12);
+                 return abs_error(se3::exp(xi).matrix(), se3::exp(se3::Vector6<LD>(xi.cast<LD>())).matrix());
+               },
+               "series branch"});
+  c.push_back({"SE(3) Log, random (‖φ‖ < π − 1e-3)", "abs", 8,
+               [=] {
+                 const RigidTransform<double> x = se3::exp(random_twist(kPi - 1e-3, 0));
+                 const RigidTransform<LD> xl{wide(x.rotation), wide(x.translation)};
+                 return abs_error(se3::log(x), se3::log(xl));
+               },
+               "the twist (ρ, φ) of a double transform"});
+  c.push_back({"SE(3) right Jacobian, random", "abs", 8,
+               [=] {
+                 const se3::Vector6<double> xi = random_twist(kPi, 0);
+                 return abs_error(se3::right_jacobian(xi), se3::right_jacobian(se3::Vector6<LD>(xi.cast<LD>())));
+               },
+               "6×6, entries up to ~2"});
+  c.push_back({"dual quaternion ScLERP, random", "abs", 12,
+               [=] {
+                 const RigidTransform<double> x0 = se3::exp(random_twist(kPi, 0));
+                 const RigidTransform<double> x1 = se3::exp(random_twist(kPi, 0));
+                 const double s = uniform(0, 1);
+                 const auto d = rigid_transform_from(sclerp(dual_quaternion_from(x0), dual_quaternion_from(x1), s));
+                 const RigidTransform<LD> l0{wide(x0.rotation), wide(x0.translation)};
+                 const RigidTransform<LD> l1{wide(x1.rotation), wide(x1.translation)};
+                 const auto dl = rigid_transform_from(
+                     sclerp(dual_quaternion_from(l0), dual_quaternion_from(l1), static_cast<LD>(s)));
+                 return abs_error(d.matrix(), dl.matrix());
+               },
+               "the interpolated 4×4 matrix"});
+  c.push_back({"nearest rotation of a random matrix (det > 0.05)", "abs", 8,
+               [] {
+                 Matrix3<double> m;
+                 do {
+                   for (int k = 0; k < 9; ++k) m(k / 3, k % 3) = uniform(-1, 1);
+                 } while (m.determinant() < 0.05);
+                 return quat_error(nearest_rotation(m).rotation, nearest_rotation(Matrix3<LD>(m.cast<LD>())).rotation);
+               },
+               "JacobiSVD; the polar factor's condition grows as det → 0"});
+  const auto davenport_axes = [](double lambda) {
+    return std::array<Vd, 3>{Vd(1, 0, 0), Vd(0, 1, 0), Vd(std::cos(lambda), 0, -std::sin(lambda))};
+  };
+  c.push_back({"Davenport angles → quaternion (axes e1, e2, λ-turned e1)", "abs", 4,
+               [=] {
+                 const auto ax = davenport_axes(uniform(0, kPi));
+                 const std::array<Vl, 3> axl = {wide(ax[0]), wide(ax[1]), wide(ax[2])};
+                 const Vd a(uniform(-kPi, kPi), uniform(-kPi, kPi), uniform(-kPi, kPi));
+                 const EulerFrame f = uniform(0, 1) < 0.5 ? EulerFrame::intrinsic : EulerFrame::extrinsic;
+                 return quat_error(quaternion_from_davenport(ax, a, f), quaternion_from_davenport(axl, wide(a), f));
+               },
+               ""});
+  const auto davenport_case = [=](bool rebuild) {
+    const auto ax = davenport_axes(uniform(0, kPi));
+    const std::array<Vl, 3> axl = {wide(ax[0]), wide(ax[1]), wide(ax[2])};
+    const EulerFrame f = uniform(0, 1) < 0.5 ? EulerFrame::intrinsic : EulerFrame::extrinsic;
+    const Qd q = random_unit();
+    const auto got = davenport_from_quaternion(ax, q, f);
+    if (rebuild) {  // the geodesic distance of the rebuilt rotation, in ε rad
+      const Ql back = quaternion_from_davenport(axl, Vl(got.angles.cast<LD>()), f);
+      return static_cast<double>(angular_distance(back, wide(q))) / kEps;
+    }
+    const auto ref = davenport_from_quaternion(axl, wide(q), f);
+    if (ref.lock_distance < 0.1L) return 0.0;  // ill-conditioned near the lock: see the rebuild row
+    double worst = 0;
+    for (int i = 0; i < 3; ++i) worst = std::max(worst, angle_error(got.angles(i), ref.angles(i)));
+    return worst;
+  };
+  c.push_back({"quaternion → Davenport angles, random (lock distance ≥ 0.1)", "abs", 12,
+               [=] { return davenport_case(false); },
+               "the turn by λ about the middle axis is rounded, and the outer angles carry it ÷ lock distance"});
+  c.push_back({"quaternion → Davenport angles, any (random)", "rebuild", 8, [=] { return davenport_case(true); },
+               "geodesic distance of the rebuilt rotation, in ε rad"});
+  c.push_back({"power q^t, random (t in [−2, 2])", "abs", 8,
+               [] {
+                 const Qd q = random_unit();
+                 const double t = uniform(-2, 2);
+                 return quat_error(power(q, t), power(wide(q), static_cast<LD>(t)));
                },
                ""});
   return c;

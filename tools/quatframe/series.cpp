@@ -67,8 +67,8 @@ void run_rates(const RatesArgs& a) {
   a.rotation.resolve(in, out);
   if (has_translation(in.format)) throw UsageError("rates differentiates rotations: use a rotation format");
   if (a.in_frame != "A" && a.in_frame != "B") {
-    throw UsageError(fmt::format("--in takes A (the reference frame) or B (the moving frame), got {}",
-                                 quote_word(a.in_frame)));
+    throw UsageError(
+        fmt::format("--in takes A (the reference frame) or B (the moving frame), got {}", quote_word(a.in_frame)));
   }
   const Numeric& n = a.rotation.numeric;
   const std::size_t k = value_count(in);
