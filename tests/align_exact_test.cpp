@@ -68,6 +68,7 @@ TEST(AlignExact, HoldsThePairAndFitsTheRestBest) {
     }
     // Noise-free: the true rotation.
     std::vector<V3> exact_b;
+    exact_b.reserve(a.size());
     for (const V3& ai : a) exact_b.push_back(m * ai);
     EXPECT_TRUE(same_rotation(quatframe::align_directions(a, exact_b, w).rotation, truth, 1e-15));
   }

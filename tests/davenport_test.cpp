@@ -163,7 +163,9 @@ TEST(Davenport, AxesNotPerpendicularReachSomeRotations) {
   // At an end of the middle angle's range (where u1·Rot(u2, β)·u3 is extreme, so two values of β
   // merge: β = atan2(u1·(u2 × u3), u1·u3 − (u1·u2)(u2·u3)) for the intrinsic order) the lock is
   // reported, and the rotation still rebuilds.
-  const V3 u1 = axes[0], u2 = axes[1].normalized(), u3 = axes[2];
+  const V3& u1 = axes[0];
+  const V3& u3 = axes[2];
+  const V3 u2 = axes[1].normalized();
   const double end = std::atan2(u1.dot(u2.cross(u3)), u1.dot(u3) - u1.dot(u2) * u2.dot(u3));
   const Quaternion<double> lock = quatframe::quaternion_from_davenport(axes, V3(0.4, end, -0.7), EulerFrame::intrinsic);
   const auto at = quatframe::davenport_from_quaternion(axes, lock, EulerFrame::intrinsic);

@@ -27,7 +27,7 @@ namespace so3 = quatframe::so3;
 M3 newton_polar(const M3& m) {
   M3 x = m;
   for (int i = 0; i < 100; ++i) {
-    const M3 next = (x + M3(x.inverse().transpose())) / 2;
+    M3 next = (x + M3(x.inverse().transpose())) / 2;
     if ((next - x).cwiseAbs().maxCoeff() < 1e-19L) return next;
     x = next;
   }

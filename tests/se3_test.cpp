@@ -206,7 +206,7 @@ TEST(Se3, OperationJacobiansInBothForms) {
   for (Perturbation form : forms) {
     for (std::size_t i = 0; i < xis.size(); ++i) {
       const RigidTransform<LD> x = se3::exp(xis[i]);
-      const RigidTransform<LD> y = elements[i % elements.size()];
+      const RigidTransform<LD>& y = elements[i % elements.size()];
       const V6& xi = xis[(i + 3) % xis.size()];
       const double tol = 1e-8 * (1 + static_cast<double>(x.translation.norm() + y.translation.norm()));
       M6 ja, jb, j;

@@ -60,6 +60,7 @@ std::vector<V3> polygon(int n, const V3& axis, const V3& first, double height) {
   const V3 a = axis.normalized();
   const V3 v = a.cross(first);
   std::vector<V3> pts;
+  pts.reserve(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     pts.push_back(std::cos(2 * pi * k / n) * first + std::sin(2 * pi * k / n) * v + height * a);
   }
@@ -91,6 +92,7 @@ TEST(Symmetry, CyclicAndDihedralGroupsAboutAnyAxis) {
 TEST(Symmetry, PolyhedralGroupsPermuteTheirPolyhedra) {
   std::vector<V3> tetra = {V3(1, 1, 1), V3(1, -1, -1), V3(-1, 1, -1), V3(-1, -1, 1)};
   std::vector<V3> cube;
+  cube.reserve(8);
   for (int s = 0; s < 8; ++s) cube.push_back(V3(s & 1 ? -1 : 1, s & 2 ? -1 : 1, s & 4 ? -1 : 1));
   std::vector<V3> ico;
   for (double a : {1.0, -1.0}) {
@@ -115,6 +117,7 @@ TEST(Symmetry, PolyhedralGroupsPermuteTheirPolyhedra) {
   const Quaternion<double> q = Quaternion<double>(0.9, 0.2, -0.3, 0.1).normalized();
   const Eigen::Matrix3d m = quatframe::matrix_from_quaternion(q).transpose();  // B's axes in A (active)
   std::vector<V3> turned;
+  turned.reserve(cube.size());
   for (const V3& p : cube) turned.push_back(m * p);
   EXPECT_TRUE(permutes(quatframe::reoriented(o, q), turned));
   EXPECT_FALSE(permutes(o, turned));

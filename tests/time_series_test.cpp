@@ -27,6 +27,7 @@ TEST(TimeSeries, SignContinuityUndoesFlips) {
   // A smooth path (consecutive samples 0.06 rad apart), with the signs of a third of its samples
   // flipped at random: afterwards every sample is the path's own times the first sample's sign.
   std::vector<Q> smooth;
+  smooth.reserve(200);
   for (int k = 0; k < 200; ++k) smooth.push_back(quatframe::so3::exp(V3(0.05L * k, 0.02L * k, -0.01L * k)));
   std::vector<Q> fixed = smooth;
   std::mt19937_64 gen(5);
@@ -75,6 +76,7 @@ struct Errors {
 
 Errors errors(const std::vector<LD>& times, RateFrame frame) {
   std::vector<Q> qs;
+  qs.reserve(times.size());
   for (LD t : times) qs.push_back(coning(t));
   const auto r = quatframe::angular_rates(times, qs, frame);
   Errors e;
@@ -139,6 +141,7 @@ TEST(TimeSeries, AConstantRateIsExact) {
   const Q q0 = Q(0.8L, 0.1L, -0.5L, 0.3L).normalized();
   const std::vector<LD> times = {0, 0.01L, 0.025L, 0.03L, 0.07L, 0.08L};
   std::vector<Q> qs;
+  qs.reserve(times.size());
   for (LD t : times) qs.push_back(quatframe::so3::exp(V3(w * t)) * q0);
   const auto r = quatframe::angular_rates(times, qs, RateFrame::to_frame);
   for (std::size_t k = 0; k < times.size(); ++k) {

@@ -43,7 +43,7 @@ template <typename T>
     }
   }
   const Eigen::JacobiSVD<Matrix3<T>> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Vector3<T> sigma = svd.singularValues();
+  const Vector3<T>& sigma = svd.singularValues();
   const T det = m.determinant();
   // The sign of det m is that of det(U·Vᵀ) unless m is singular, where the product of the
   // singular values decides (σ3 = 0, or rounding below it).
@@ -54,8 +54,8 @@ template <typename T>
                                              (det < T(0) ? "it mirrors a frame, and no rotation is near it"
                                                          : "it is singular, and its nearest rotation is not unique"));
   }
-  const Matrix3<T> u = svd.matrixU();
-  const Matrix3<T> v = svd.matrixV();
+  const Matrix3<T>& u = svd.matrixU();
+  const Matrix3<T>& v = svd.matrixV();
   Vector3<T> d(T(1), T(1), (u * v.transpose()).determinant() < T(0) ? T(-1) : T(1));
   const Matrix3<T> r = u * d.asDiagonal() * v.transpose();
   const T distance = (m - r).norm();

@@ -72,6 +72,7 @@ template <typename T>
   check_unit_axis(axis, tol);
   const Vector3<T> a = axis.normalized();
   std::vector<Quaternion<T>> g;
+  g.reserve(static_cast<std::size_t>(n));
   const long double pi = 3.141592653589793238462643383279502884L;
   for (int k = 0; k < n; ++k) g.push_back(canonical(detail::turn(a, 2 * pi * k / n)));
   return g;
