@@ -43,7 +43,8 @@ template <typename T>
     }
   }
   const Eigen::JacobiSVD<Matrix3<T>> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Vector3<T>& sigma = svd.singularValues();
+  // A copy: through a reference GCC 12 warns that an entry may be uninitialised (it is not).
+  const Vector3<T> sigma = svd.singularValues();  // NOLINT(performance-unnecessary-copy-initialization)
   const T det = m.determinant();
   // The sign of det m is that of det(U·Vᵀ) unless m is singular, where the product of the
   // singular values decides (σ3 = 0, or rounding below it).
