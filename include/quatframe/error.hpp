@@ -31,7 +31,7 @@ enum class ErrorCode {
   not_increasing,    ///< spline key times that are not strictly increasing
   size_mismatch,     ///< batch arrays (Eigen maps) whose numbers of columns or rows differ
   bad_frame_name,    ///< a frame name the frame buffer refuses: empty, or starting with '/' (as tf2)
-  bad_axes,          ///< Davenport axes that do not decompose every rotation (consecutive ones not perpendicular)
+  bad_axes,          ///< axes that cannot serve: a Davenport axis parallel to the middle one, a skew dihedral axis
 };
 
 /// Thrown for bad input. `what()` is one sentence that says what was wrong and its value.
