@@ -33,20 +33,18 @@ void run_unflip(const UnflipArgs& a) {
   // The sign rule is the same in every order and convention (negating all four numbers; the dot
   // product of two quaternions is unchanged by reordering or conjugating both), so the numbers
   // are written as read, or all four negated.
-  bool have_previous = false;
-  std::array<Real, 4> previous{};
+  std::array<Real, 4> previous{};  // zeros before the first line: its dot product is 0, no flip
   const auto unflip = [&](const std::vector<Real>& v, Record& r) {
     (void)read_pose<Real>(in, n, v.data(), v.size());  // a unit quaternion to the tolerance, or throws
     Real dot = 0;
     for (std::size_t i = 0; i < 4; ++i) dot += v[i] * previous[i];
-    const bool flip = have_previous && dot < 0;
+    const bool flip = dot < 0;
     nlohmann::json numbers = nlohmann::json::array();
     for (std::size_t i = 0; i < 4; ++i) {
       previous[i] = flip ? -v[i] : v[i];
       r.push(previous[i]);
       if (json) numbers.push_back(json_number(previous[i]));
     }
-    have_previous = true;
     if (json) r.json = {{"quat", numbers}, {"flipped", flip}};
   };
   std::ios::sync_with_stdio(false);
