@@ -92,6 +92,7 @@ if(PROJECT_IS_TOP_LEVEL)
       message(FATAL_ERROR "the tool needs toml++ (libtomlplusplus-dev) and the batch component: run scripts/setup, "
                           "or configure with -DQUATFRAME_BUILD_TOOLS=OFF -DQUATFRAME_BUILD_TESTS=OFF for the library alone")
     endif()
+    add_subdirectory(tools/draw)
     add_subdirectory(tools/quatframe)
     add_subdirectory(tools/accuracy)
   endif()

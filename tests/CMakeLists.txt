@@ -231,3 +231,11 @@ if(QUATFRAME_BUILD_TOOLS)
   add_test(NAME accuracy.check COMMAND quatframe_accuracy --samples 3000 --check)
   set_tests_properties(accuracy.check PROPERTIES TIMEOUT 600)
 endif()
+
+# The pictures' geometry (tools/draw): the view, the panels, the Euler turns, the example sheet.
+if(TARGET quatframe_draw)
+  add_executable(quatframe_draw_tests draw/draw_test.cpp)
+  target_link_libraries(quatframe_draw_tests PRIVATE quatframe_draw GTest::gtest GTest::gtest_main)
+  target_compile_options(quatframe_draw_tests PRIVATE ${QUATFRAME_WARNINGS})
+  gtest_discover_tests(quatframe_draw_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -29,6 +29,7 @@ void register_inverse(CLI::App& app);
 void register_relative(CLI::App& app);
 void register_apply(CLI::App& app);
 void register_series(CLI::App& app);  // unflip and rates
+void register_draw(CLI::App& app);
 
 /// The exit status a callback asks for (1 after bad lines with --keep-going).
 int& exit_status();

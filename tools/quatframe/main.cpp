@@ -30,7 +30,7 @@ int finish_cout(int code) {
 }
 
 const char* const kCommands[] = {"example", "convert", "frames", "slerp",    "mean",
-                                 "align",   "compose", "inverse", "relative", "apply", "unflip", "rates"};
+                                 "align",   "compose", "inverse", "relative", "apply", "unflip", "rates", "draw"};
 
 }  // namespace
 
@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   register_relative(app);
   register_apply(app);
   register_series(app);
+  register_draw(app);
 
   if (argc > 1 && argv[1][0] != '-') {
     const std::string first = argv[1];
