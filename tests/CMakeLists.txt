@@ -239,3 +239,22 @@ if(TARGET quatframe_draw)
   target_compile_options(quatframe_draw_tests PRIVATE ${QUATFRAME_WARNINGS})
   gtest_discover_tests(quatframe_draw_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The pictures in headless Chromium: every kind of SVG rendered, its pixels read where the
+# axis tips must be (tests/pictures, pytest with Pillow); xmllint on each SVG.
+if(TARGET quatframe_tool)
+  find_program(QUATFRAME_CHROMIUM NAMES chromium chromium-browser)
+  find_program(QUATFRAME_XMLLINT xmllint)
+  if(NOT QUATFRAME_CHROMIUM OR NOT QUATFRAME_XMLLINT)
+    # Missing is a failure, not a skip: scripts/setup --test-tools installs them.
+    add_test(NAME pictures.chromium_and_xmllint_are_installed COMMAND ${CMAKE_COMMAND} -E false)
+  else()
+    if(NOT DEFINED Python_EXECUTABLE)
+      set(Python_EXECUTABLE /usr/bin/python3)
+    endif()
+    add_test(NAME pictures.svg_in_chromium
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/pictures)
+    set_tests_properties(pictures.svg_in_chromium PROPERTIES ENVIRONMENT
+      "QUATFRAME_TOOL=$<TARGET_FILE:quatframe_tool>;QUATFRAME_SOURCE_DIR=${PROJECT_SOURCE_DIR};CHROMIUM=${QUATFRAME_CHROMIUM}")
+  endif()
+endif()

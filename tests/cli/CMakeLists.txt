@@ -431,3 +431,20 @@ add_test(NAME cli.columns_keep_going COMMAND sh -c
   "printf 's,qx,qy,qz,qw\\n1,0,0,0,1\\n2,0,x,0,1\\n3,,0,0,1\\n' | '${QF}' convert --from quat --convention ros --columns 2-5 --header --to rotvec --keep-going 2>/dev/null; echo rc=$?")
 set_tests_properties(cli.columns_keep_going PROPERTIES PASS_REGULAR_EXPRESSION
   "^s,rotvec_x,rotvec_y,rotvec_z\n1,0,0,0\n# error: line 3: field 3 'x' is not a number\n# error: line 4: field 2 is empty\nrc=1\n$")
+
+# draw: the README's picture is the tool's current output (scripts/pictures regenerates it);
+# pictures of the tree and frames of the example files; bad input and a failed write named.
+cli_test(draw_example_is_current RC 0 EXACT ../../../docs/pictures/example.svg ARGS draw example)
+cli_test(draw_tree_seed RC 0 OUT "<text[^>]*>zyx intrinsic: [(]" ARGS draw tree ${PROJECT_SOURCE_DIR}/examples/frames/seed.toml)
+cli_test(draw_tree_quat RC 0 OUT "\\^[A-Za-z_]+_[A-Za-z_]+ q [(]w x y z[)] = " ARGS draw tree --rotation quat ${PROJECT_SOURCE_DIR}/examples/frames/seed.toml)
+cli_test(draw_frames_moving_default_time RC 0 OUT "at t = 10 s" ARGS draw frames ${PROJECT_SOURCE_DIR}/examples/frames/robot.toml)
+cli_test(draw_frames_time_outside RC 1 ERR "^quatframe: .*" ARGS draw frames --time 99 ${PROJECT_SOURCE_DIR}/examples/frames/robot.toml)
+cli_test(draw_frames_missing_file RC 1 ERR "^quatframe: .*no-such.toml" ARGS draw frames ${DATA}/no-such.toml)
+cli_test(draw_euler_two_angles RC 1 ERR "^quatframe: draw euler takes three angles, got 2\n$" ARGS draw euler --seq zyx --intrinsic -- 1 2)
+cli_test(draw_euler_no_frame RC 2 ERR "needs exactly one of --intrinsic or --extrinsic" ARGS draw euler --seq zyx -- 1 2 3)
+cli_test(draw_euler_lock RC 0 OUT "GIMBAL LOCK" ARGS draw euler --seq ZYX --degrees -- 10 90 20)
+cli_test(draw_slerp_not_unit RC 1 ERR "^quatframe: .*norm" ARGS draw slerp -- 1 0 0 0 2 0 0 0)
+cli_test(draw_bad_view RC 2 ERR "^quatframe: --view 'a,b': " ARGS draw example --view a,b)
+cli_test(draw_unwritable RC 1 ERR "^quatframe: cannot write /nonexistent-dir/x.svg: No such file or directory\n$" ARGS draw example -o /nonexistent-dir/x.svg)
+cli_test(draw_png RC 0 ARGS draw example -o ${CMAKE_CURRENT_BINARY_DIR}/example.png)
+cli_test(draw_tree_is_current RC 0 EXACT ../../../docs/pictures/robot_tree.svg ARGS draw tree ${PROJECT_SOURCE_DIR}/examples/frames/robot.toml)

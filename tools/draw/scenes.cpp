@@ -332,7 +332,7 @@ Picture tree_picture(const std::vector<TreeFrame>& frames, const std::string& ti
                   {x[i] + bw / 2, y + box_h},
                   {x[i] - bw / 2, y + box_h},
                   {x[i] - bw / 2, y}},
-                 {kBlack, 1.4});
+                 {kBlack, 2});
     pic.text({x[i], y + box_h / 2 + 5}, frames[i].name, 13, kBlack, Anchor::middle, true);
     pic.end_group();
   }

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -191,7 +192,8 @@ void run_tree(const FramesDrawArgs& a) {
     frames.push_back(std::move(t));
   }
   if (frames.empty()) throw InputError("the frames file declares no frames");
-  emit(a.out, draw::tree_picture(frames, "Frame tree of " + a.file));
+  // The file's name without its directories: the same picture wherever the file lies.
+  emit(a.out, draw::tree_picture(frames, "Frame tree of " + std::filesystem::path(a.file).filename().string()));
 }
 
 // ---- euler ----
@@ -212,7 +214,6 @@ void run_euler(const EulerDrawArgs& a) {
   if (a.intrinsic) frame = EulerFrame::intrinsic;
   if (a.extrinsic) frame = EulerFrame::extrinsic;
   resolve_sequence(side, a.seq, frame, "--seq");
-  if (!side.frame) throw UsageError("--seq " + a.seq + ": say --intrinsic or --extrinsic");
   const std::vector<Real> v = command_line_numbers(a.values);
   if (v.size() != 3) throw InputError(fmt::format("draw euler takes three angles, got {}", v.size()));
   const Real unit = a.degrees ? kPi / 180 : Real(1);
