@@ -258,3 +258,20 @@ if(TARGET quatframe_tool)
       "QUATFRAME_TOOL=$<TARGET_FILE:quatframe_tool>;QUATFRAME_SOURCE_DIR=${PROJECT_SOURCE_DIR};CHROMIUM=${QUATFRAME_CHROMIUM}")
   endif()
 endif()
+
+# The converter page (web/): built by scripts/web with Debian's emscripten into build/web (a
+# fixture, so ctest builds it once), then driven in headless Chromium (tests/web): values typed,
+# every output read back from the DOM and compared with `quatframe convert`.
+if(TARGET quatframe_tool)
+  find_program(QUATFRAME_EMCC emcc)
+  if(NOT QUATFRAME_EMCC OR NOT QUATFRAME_CHROMIUM)
+    add_test(NAME web.emscripten_and_chromium_are_installed COMMAND ${CMAKE_COMMAND} -E false)
+  else()
+    add_test(NAME web.build COMMAND ${PROJECT_SOURCE_DIR}/scripts/web ${CMAKE_BINARY_DIR}/web)
+    set_tests_properties(web.build PROPERTIES FIXTURES_SETUP web_page TIMEOUT 600)
+    add_test(NAME web.page_in_chromium
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/web)
+    set_tests_properties(web.page_in_chromium PROPERTIES FIXTURES_REQUIRED web_page ENVIRONMENT
+      "QUATFRAME_TOOL=$<TARGET_FILE:quatframe_tool>;QUATFRAME_WEB_DIR=${CMAKE_BINARY_DIR}/web;CHROMIUM=${QUATFRAME_CHROMIUM}")
+  endif()
+endif()

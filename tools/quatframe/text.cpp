@@ -1,10 +1,13 @@
 #include "text.hpp"
 
+#include <cerrno>
 #include <charconv>
+#include <cstdlib>
 #include <cmath>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <quatframe/detail/scalar.hpp>  // shortest_chars, QUATFRAME_NO_FLOAT_CHARCONV
 
 namespace quatframe::tool {
 namespace {
@@ -23,6 +26,29 @@ bool is_separator(char c) { return is_space(c) || c == ','; }
 /// long double goes through strtold and reads past a buffer that is not NUL-terminated: found by
 /// tests/fuzz/fuzz_numbers); a word is good when from_chars ends exactly at a separator, '#' or
 /// the end of the line. The word is delimited only when it has to be quoted in an error.
+#ifdef QUATFRAME_NO_FLOAT_CHARCONV
+/// from_chars for a double where the standard library has none (the converter page's libc++):
+/// strtod on a NUL-terminated copy of the word, refusing what from_chars refuses (hex, blanks).
+std::from_chars_result read_double(const char* first, const char* last, double& v) {
+  const char* q = first;
+  while (q != last && !is_separator(*q) && *q != '#') ++q;
+  const std::string word(first, q);
+  if (word.empty() || word.find_first_of("xX \t") != std::string::npos) return {first, std::errc::invalid_argument};
+  errno = 0;
+  char* stop = nullptr;
+  const double parsed = std::strtod(word.c_str(), &stop);
+  if (stop == word.c_str()) return {first, std::errc::invalid_argument};
+  const char* const ptr = first + (stop - word.c_str());
+  if (errno == ERANGE && (std::isinf(parsed) || parsed == 0)) return {ptr, std::errc::result_out_of_range};
+  v = parsed;
+  return {ptr, std::errc()};
+}
+#else
+std::from_chars_result read_double(const char* first, const char* last, double& v) {
+  return std::from_chars(first, last, v);
+}
+#endif
+
 void append_numbers(std::string_view line, std::vector<Real>& out) {
   const char* p = line.data();
   const char* const end = p + line.size();
@@ -58,7 +84,7 @@ void append_numbers(std::string_view line, std::vector<Real>& out) {
       bad_value(word_text(), position, "is not a number");
     }
     double v = 0;
-    const auto [stop, ec] = std::from_chars(digits, end, v);
+    const auto [stop, ec] = read_double(digits, end, v);
     const bool at_boundary = stop == end || is_separator(*stop) || *stop == '#';
     if (ec == std::errc::result_out_of_range && at_boundary) bad_value(word_text(), position, "is out of range");
     if (ec != std::errc() || !at_boundary) bad_value(word_text(), position, "is not a number");
@@ -103,7 +129,7 @@ bool is_blank_or_comment(std::string_view line) {
 
 char* write_number(char* first, char* last, double v) {
   if (v == 0) v = 0;  // no "-0"
-  return std::to_chars(first, last, v).ptr;
+  return ::quatframe::detail::shortest_chars(first, last, v);
 }
 
 void append_number(std::string& out, Real v) {

@@ -4,6 +4,8 @@
 #include <math.h>  // glibc's sincos (a GNU extension, declared with _GNU_SOURCE)
 #include <charconv>
 #include <cmath>
+#include <cstdio>   // snprintf, where to_chars is missing
+#include <cstdlib>  // strtod, the same
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -119,11 +121,31 @@ template <typename T>
   }
 }
 
+// libc++ before 17 (Emscripten 3.1's, used for the converter page) has no floating-point
+// to_chars or from_chars.
+#if defined(_LIBCPP_VERSION) && _LIBCPP_VERSION < 170000
+#define QUATFRAME_NO_FLOAT_CHARCONV 1
+#endif
+
+/// The shortest text that reads back as v, written at `first` (room for 32 characters); returns
+/// its end. std::to_chars, or the shortest "%.*g" that reads back where there is none.
+inline char* shortest_chars(char* first, char* last, double v) {
+#ifdef QUATFRAME_NO_FLOAT_CHARCONV
+  int n = 0;
+  for (int precision = 1; precision <= 17; ++precision) {
+    n = std::snprintf(first, static_cast<std::size_t>(last - first), "%.*g", precision, v);
+    if (!(std::strtod(first, nullptr) != v) || v != v) break;
+  }
+  return first + n;
+#else
+  return std::to_chars(first, last, v).ptr;
+#endif
+}
+
 /// The shortest text that reads back as the same double (v rounded to double).
 [[nodiscard]] inline std::string format_number(long double v) {
   char buf[64];
-  const auto result = std::to_chars(buf, buf + sizeof buf, static_cast<double>(v));
-  return std::string(buf, result.ptr);
+  return std::string(buf, shortest_chars(buf, buf + sizeof buf, static_cast<double>(v)));
 }
 
 template <typename T>

@@ -1,0 +1,174 @@
+"""The converter page in headless Chromium, as a person uses it: a driver script types values into
+the form (setting the field and firing the same input/change events a keyboard does), reads every
+output field back from the DOM, and the test compares each with `quatframe convert` run on the same
+input. Also: bad input explained next to the field, the gimbal lock flagged, the picture drawn with
+B's axes where the rotation puts them, and the URL fragment reproducing a conversion.
+
+Environment: QUATFRAME_TOOL, QUATFRAME_WEB_DIR (the built page, build/web), CHROMIUM.
+"""
+import json
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+import xml.etree.ElementTree as ET
+
+import pytest
+
+TOOL = os.environ.get("QUATFRAME_TOOL", "build/tools/quatframe/quatframe")
+WEB = os.environ.get("QUATFRAME_WEB_DIR", "build/web")
+CHROMIUM = os.environ.get("CHROMIUM", "chromium")
+
+# Each page output and the tool's --to/--convention that must give the same numbers.
+TOOL_FORMS = {
+    "quat-frame": ["--to", "quat", "--to-convention", "frame"],
+    "quat-active": ["--to", "quat", "--to-convention", "scipy"],
+    "quat-eigen": ["--to", "quat", "--to-convention", "eigen"],
+    "quat-jpl": ["--to", "quat", "--to-convention", "jpl"],
+    "matrix-frame": ["--to", "matrix", "--to-convention", "frame"],
+    "matrix-active": ["--to", "matrix", "--to-convention", "scipy"],
+    "axis-angle": ["--to", "axis-angle"],
+    "rotvec": ["--to", "rotvec"],
+    "euler": ["--to", "euler"],
+    "mrp": ["--to", "mrp"],
+    "gibbs": ["--to", "gibbs"],
+}
+
+DRIVER = r"""
+window.quatframeReady.then(() => {
+  const cases = %s;
+  const results = [];
+  for (const c of cases) {
+    for (const [id, value] of Object.entries(c)) {
+      const el = document.getElementById(id);
+      if (el.type === "checkbox") el.checked = value; else el.value = value;
+      el.dispatchEvent(new Event(el.type === "text" ? "input" : "change", {bubbles: true}));
+    }
+    const outputs = {};
+    for (const tr of document.querySelectorAll("#outputs tbody tr")) {
+      outputs[tr.id.slice(4)] = {values: tr.querySelector(".values").textContent,
+                                  convention: tr.querySelector(".convention").textContent};
+    }
+    results.push({outputs, error: document.getElementById("error-values").textContent,
+                  lock: !document.getElementById("lock").hidden, hash: location.hash,
+                  svg: document.querySelector("#picture svg") ? document.querySelector("#picture svg").outerHTML : ""});
+  }
+  const pre = document.createElement("pre");
+  pre.id = "test-result";
+  pre.textContent = JSON.stringify(results);
+  document.body.append(pre);
+});
+"""
+
+
+def run_page(cases, fragment=""):
+    """Loads a copy of the page with the driver appended; returns the driver's results."""
+    d = tempfile.mkdtemp(prefix="quatframe-web-")
+    try:
+        for f in ("index.html", "app.js", "style.css", "quatframe.js"):
+            shutil.copy(os.path.join(WEB, f), d)
+        with open(os.path.join(d, "driver.js"), "w") as f:
+            f.write(DRIVER % json.dumps(cases))
+        page = open(os.path.join(d, "index.html")).read()
+        with open(os.path.join(d, "test.html"), "w") as f:
+            f.write(page.replace("</body>", '<script src="driver.js"></script>\n</body>'))
+        dom = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu",
+                              "--dump-dom", "file://" + os.path.join(d, "test.html") + fragment],
+                             check=True, capture_output=True, text=True, timeout=120).stdout
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+    start = dom.find('<pre id="test-result">')
+    assert start >= 0, "the driver wrote no result: the page did not load its core\n" + dom[-2000:]
+    text = dom[start + len('<pre id="test-result">'):dom.index("</pre>", start)]
+    return json.loads(text.replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", '"').replace("&amp;", "&"))
+
+
+def tool_numbers(args):
+    r = subprocess.run([TOOL, "convert", *args], check=True, capture_output=True, text=True)
+    return [float(w) for w in r.stdout.split("#")[0].split()]
+
+
+def page_numbers(text):
+    return [float(w) for w in text.split() if w not in ("true", "false")]
+
+
+def assert_same_as_tool(outputs, from_args, values, euler_args):
+    assert set(outputs) == set(TOOL_FORMS), f"outputs {sorted(outputs)}"
+    for out_id, to_args in TOOL_FORMS.items():
+        extra = euler_args if out_id == "euler" else []
+        expected = tool_numbers([*from_args, *to_args, *extra, "--", *values.split()])
+        got = page_numbers(outputs[out_id]["values"])
+        assert len(got) == len(expected), f"{out_id}: page {got}, tool {expected}"
+        for g, e in zip(got, expected):
+            assert abs(g - e) <= 1e-12 * max(1.0, abs(e)), f"{out_id}: page {got}, tool {expected}"
+
+
+def test_typed_values_give_the_tools_answer_in_every_field():
+    cases = [
+        {"from": "quat", "convention": "frame", "values": "0.9238795325112867 0 0 -0.3826834323650898"},
+        {"from": "quat", "convention": "scipy", "values": "0.1 0.2 0.3 0.9273618495495703"},
+        {"from": "euler", "convention": "frame", "seq": "zyx", "frame": "intrinsic", "degrees": True,
+         "values": "30 -20 45"},
+        {"from": "matrix", "convention": "frame", "degrees": False, "values": "0 1 0 -1 0 0 0 0 1"},
+    ]
+    results = run_page(cases)
+    # The tool's arguments for each case: the input side, and the Euler output's sequence.
+    tool_from = [
+        ["--from", "quat", "--from-convention", "frame"],
+        ["--from", "quat", "--from-convention", "scipy"],
+        ["--from", "euler", "--from-seq", "zyx", "--intrinsic", "--degrees"],
+        ["--from", "matrix", "--from-convention", "frame"],
+    ]
+    euler_out = [["--to-seq", "zyx", "--intrinsic"], ["--to-seq", "zyx", "--intrinsic"],
+                 ["--to-seq", "zyx", "--intrinsic", "--degrees"], ["--to-seq", "zyx", "--intrinsic"]]
+    for case, result, from_args, euler_args in zip(cases, results, tool_from, euler_out):
+        assert result["error"] == "", result["error"]
+        if "--degrees" in from_args:
+            # --degrees applies to both sides of the tool, as on the page.
+            euler_args = [a for a in euler_args if a != "--degrees"]
+        assert_same_as_tool(result["outputs"], from_args, case["values"], euler_args)
+    # Every output names its convention in words.
+    words = results[0]["outputs"]
+    assert "carries A coordinates to B, scalar first" in words["quat-frame"]["convention"]
+    assert "scalar last" in words["quat-active"]["convention"]
+    assert "columns are B's axes written in A" in words["matrix-active"]["convention"]
+    assert "zyx intrinsic" in words["euler"]["convention"]
+
+
+def test_bad_input_is_explained_next_to_the_field():
+    results = run_page([{"from": "quat", "values": "1 0 x 0"}, {"from": "quat", "values": "1 0 0"},
+                        {"from": "quat", "values": "2 0 0 0"}])
+    assert results[0]["error"] == "value 3 'x' is not a number" and results[0]["outputs"] == {}
+    assert "quat takes 4 numbers" in results[1]["error"] and "got 3" in results[1]["error"]
+    assert "norm" in results[2]["error"] and results[2]["svg"] == ""
+
+
+def test_gimbal_lock_is_flagged():
+    results = run_page([{"from": "euler", "seq": "zyx", "frame": "intrinsic", "degrees": True, "values": "10 90 20"},
+                        {"from": "euler", "seq": "zyx", "frame": "intrinsic", "degrees": True, "values": "10 45 20"}])
+    assert results[0]["lock"] is True and results[1]["lock"] is False
+
+
+def test_the_picture_puts_B_where_the_numbers_say():
+    # B = A turned +90° about z (^A_B q = (√2/2, 0, 0, −√2/2)): B's x axis ends on A's y.
+    h = math.sqrt(0.5)
+    svg = run_page([{"from": "quat", "convention": "frame", "values": f"{h} 0 0 {-h}"}])[0]["svg"]
+    root = ET.fromstring(svg)
+    ns = "{http://www.w3.org/2000/svg}"
+    panel = next(g for g in root.iter(ns + "g") if g.get("id") == "rotation")
+    az, el = math.radians(float(panel.get("data-azimuth"))), math.radians(float(panel.get("data-elevation")))
+    s, cx, cy = float(panel.get("data-scale")), float(panel.get("data-centre-x")), float(panel.get("data-centre-y"))
+    # A's y axis tip (0, 1, 0) projected: right = (−sin az, cos az, 0), up = (−sin el cos az, −sin el sin az, cos el).
+    tip = (cx + s * math.cos(az), cy + s * math.sin(el) * math.sin(az))
+    bx = next(g for g in root.iter(ns + "g") if g.get("id") == "rotation-B-x")
+    head = bx.find(ns + "polygon").get("points").split()[0]
+    x, y = map(float, head.split(","))
+    assert abs(x - tip[0]) < 0.01 and abs(y - tip[1]) < 0.01, f"B's x head at {(x, y)}, A's y tip at {tip}"
+
+
+def test_the_fragment_reproduces_a_conversion():
+    first = run_page([{"from": "euler", "seq": "zyz", "frame": "extrinsic", "degrees": True, "values": "10 20 30"}])[0]
+    assert "from=euler" in first["hash"] and "seq=zyz" in first["hash"]
+    again = run_page([{}], fragment=first["hash"])[0]
+    assert again["outputs"] == first["outputs"]
