@@ -275,3 +275,11 @@ if(TARGET quatframe_tool)
       "QUATFRAME_TOOL=$<TARGET_FILE:quatframe_tool>;QUATFRAME_WEB_DIR=${CMAKE_BINARY_DIR}/web;CHROMIUM=${QUATFRAME_CHROMIUM}")
   endif()
 endif()
+
+# The API reference builds without a warning (scripts/docs, Doxygen).
+find_program(QUATFRAME_DOXYGEN doxygen)
+if(QUATFRAME_DOXYGEN)
+  add_test(NAME docs.doxygen COMMAND ${PROJECT_SOURCE_DIR}/scripts/docs ${CMAKE_BINARY_DIR}/docs)
+else()
+  add_test(NAME docs.doxygen_is_installed COMMAND ${CMAKE_COMMAND} -E false)
+endif()

@@ -105,7 +105,7 @@ class ChordalMean {
 };
 
 /// The weighted chordal mean of the rotations qs (weights empty: all 1; otherwise one per
-/// rotation). Throws as ChordalMean::add and ::mean, and Error(too_few) naming the counts when the
+/// rotation). Throws as ChordalMean::add and ChordalMean::mean, and Error(too_few) naming the counts when the
 /// weights and rotations differ in number.
 template <typename T>
 [[nodiscard]] Quaternion<T> chordal_mean(const std::vector<Quaternion<T>>& qs, const std::vector<T>& weights = {},

@@ -82,7 +82,7 @@ struct FrameAlignment {
   T rssd = T(0);
   /// False when all directions lie on one line (rotation is then the minimal one).
   bool unique = true;
-  /// The covariance of the estimate's error δ, a Tangent<B> (true = rotation.plus(δ)), for
+  /// The covariance of the estimate's error δ, a `Tangent<B>` (true = rotation.plus(δ)), for
   /// weights 1/σᵢ²; empty unless unique.
   std::optional<Matrix3<T>> covariance;
 };
