@@ -172,3 +172,17 @@ def test_spline_marks_its_keys(workdir):
 def test_bad_view_is_a_usage_error(workdir):
     r = subprocess.run([TOOL, "draw", "example", "--view", "10,95"], capture_output=True, text=True)
     assert r.returncode == 2 and "elevation must be within [-90, 90]" in r.stderr
+
+
+def test_png_through_cairo_has_the_same_geometry(workdir):
+    """-o FILE.png: cairo's raster of the same picture, read directly (no browser)."""
+    root, _ = draw(workdir, "example_for_png", "example")
+    png = os.path.join(workdir, "example.png")
+    subprocess.run([TOOL, "draw", "example", "-o", png], check=True)
+    image = Image.open(png).convert("RGB")
+    assert image.size == (int(math.ceil(float(root.get("width")))), int(math.ceil(float(root.get("height")))))
+    g = panel(root, "step1-B")
+    assert_colour_near(image, project(g, along((0, 1, 0), 0.93)), RED, "PNG: B's x on A's y")
+    assert_colour_near(image, project(g, along((-1, 0, 0), 0.93)), GREEN, "PNG: B's y on A's −x")
+    g = panel(root, "step1-C")
+    assert_colour_near(image, project(g, along((0, 0, -1), 0.93)), RED, "PNG: C's x on A's −z")

@@ -62,17 +62,22 @@ window.quatframeReady.then(() => {
 """
 
 
+def copy_page(d, extra_body):
+    """The built page copied into d as test.html, with `extra_body` before </body>."""
+    for f in ("index.html", "app.js", "style.css", "quatframe.js"):
+        shutil.copy(os.path.join(WEB, f), d)
+    page = open(os.path.join(d, "index.html")).read()
+    with open(os.path.join(d, "test.html"), "w") as f:
+        f.write(page.replace("</body>", extra_body + "\n</body>"))
+
+
 def run_page(cases, fragment=""):
     """Loads a copy of the page with the driver appended; returns the driver's results."""
     d = tempfile.mkdtemp(prefix="quatframe-web-")
     try:
-        for f in ("index.html", "app.js", "style.css", "quatframe.js"):
-            shutil.copy(os.path.join(WEB, f), d)
         with open(os.path.join(d, "driver.js"), "w") as f:
             f.write(DRIVER % json.dumps(cases))
-        page = open(os.path.join(d, "index.html")).read()
-        with open(os.path.join(d, "test.html"), "w") as f:
-            f.write(page.replace("</body>", '<script src="driver.js"></script>\n</body>'))
+        copy_page(d, '<script src="driver.js"></script>')
         dom = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu",
                               "--dump-dom", "file://" + os.path.join(d, "test.html") + fragment],
                              check=True, capture_output=True, text=True, timeout=120).stdout
@@ -172,3 +177,42 @@ def test_the_fragment_reproduces_a_conversion():
     assert "from=euler" in first["hash"] and "seq=zyz" in first["hash"]
     again = run_page([{}], fragment=first["hash"])[0]
     assert again["outputs"] == first["outputs"]
+
+
+def test_the_page_shows_B_where_the_numbers_say():
+    """The page itself in Chromium, loaded from a link (the fragment): B = A turned +90° about z, so
+    the screenshot is red (B's x) where A's y axis ends, and green (B's y) where A's −x ends. The
+    picture is pinned to the window's corner (test-only CSS), so its SVG coordinates are pixels."""
+    from PIL import Image
+    h = math.sqrt(0.5)
+    d = tempfile.mkdtemp(prefix="quatframe-web-shot-")
+    try:
+        copy_page(d, "<style>#picture { position: fixed; left: 0; top: 0; z-index: 9; background: white; }</style>")
+        png = os.path.join(d, "shot.png")
+        fragment = f"#from=quat&convention=frame&values={h}+0+0+{-h}"
+        subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+                        "--force-device-scale-factor=1", "--window-size=420,400", f"--screenshot={png}",
+                        "file://" + os.path.join(d, "test.html") + fragment],
+                       check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=120)
+        image = Image.open(png).convert("RGB")
+        svg = run_page([{}], fragment=fragment)[0]["svg"]
+        with open(os.path.join(d, "page.svg"), "w") as f:
+            f.write(svg)
+        subprocess.run(["xmllint", "--noout", os.path.join(d, "page.svg")], check=True)
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+    panel = next(g for g in ET.fromstring(svg).iter("{http://www.w3.org/2000/svg}g") if g.get("id") == "rotation")
+    az, el = math.radians(float(panel.get("data-azimuth"))), math.radians(float(panel.get("data-elevation")))
+    s, cx, cy = float(panel.get("data-scale")), float(panel.get("data-centre-x")), float(panel.get("data-centre-y"))
+
+    def pixel(p):
+        right = (-math.sin(az), math.cos(az), 0.0)
+        up = (-math.sin(el) * math.cos(az), -math.sin(el) * math.sin(az), math.cos(el))
+        return (cx + s * sum(a * b for a, b in zip(p, right)), cy - s * sum(a * b for a, b in zip(p, up)))
+
+    for p, colour, what in (((0, 0.93, 0), (214, 39, 40), "B's x on A's y"),
+                            ((-0.93, 0, 0), (44, 160, 44), "B's y on A's -x")):
+        x, y = pixel(p)
+        near = min(math.dist(image.getpixel((int(round(x)) + dx, int(round(y)) + dy)), colour)
+                   for dx in range(-2, 3) for dy in range(-2, 3))
+        assert near <= 70, f"{what}: no pixel near ({x:.0f}, {y:.0f}) is {colour} (closest {near:.0f})"

@@ -237,9 +237,16 @@ Picture frames_picture(const std::vector<Triad>& frames, const std::vector<std::
     pic.end_group();
   }
   draw_triads(pic, panel, frames, length, "frame-");
+  // Names, one label per origin: frames that share an origin are listed together ("A, B, C").
+  std::map<std::pair<long, long>, std::pair<Point, std::string>> names;
   for (const Triad& t : frames) {
     const Point o = panel.at(t.origin);
-    pic.text({o.x - 6, o.y + 16}, t.name, 13, kBlack, Anchor::end, true);
+    auto& entry = names[label_key(o)];
+    entry.first = o;
+    entry.second += (entry.second.empty() ? "" : ", ") + t.name;
+  }
+  for (const auto& [key, entry] : names) {
+    pic.text({entry.first.x - 6, entry.first.y + 16}, entry.second, 13, kBlack, Anchor::end, true);
   }
   pic.end_group();
   reference_triad(pic, view, {60, h - 80}, world);
