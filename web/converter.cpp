@@ -123,11 +123,9 @@ nlohmann::json convert(const nlohmann::json& request) {
                           std::string(1, out.sequence->name()[2]),
                           intrinsic ? ", each about the axis of the frame turned so far" : ", each about A's fixed axis");
     }
-    outputs.push_back({{"id", o.id},
-                       {"title", o.title},
-                       {"convention", words},
-                       {"columns", column_names(out, true)},
-                       {"values", v}});
+    std::vector<std::string> columns = column_names(out, true);
+    columns.resize(v.size());  // the gimbal-lock flag column is reported as "gimbal_lock" below
+    outputs.push_back({{"id", o.id}, {"title", o.title}, {"convention", words}, {"columns", columns}, {"values", v}});
   }
 
   // The picture: A (faded) and B, with the turn that takes A onto B about its axis.
