@@ -134,7 +134,7 @@ inline char* shortest_chars(char* first, char* last, double v) {
   int n = 0;
   for (int precision = 1; precision <= 17; ++precision) {
     n = std::snprintf(first, static_cast<std::size_t>(last - first), "%.*g", precision, v);
-    if (!(std::strtod(first, nullptr) != v) || v != v) break;
+    if (v != v || std::strtod(first, nullptr) == v) break;  // NaN: any precision; else the first that reads back
   }
   return first + n;
 #else
