@@ -37,11 +37,6 @@ function toFragment(s) {
   history.replaceState(null, "", "#" + params.toString());
 }
 
-function numberText(v) {
-  if (typeof v === "boolean") return v ? "true" : "false";
-  if (v === null) return "null";
-  return String(v);  // the shortest text that reads back as the same double
-}
 
 function update() {
   if (!convert) return;
@@ -71,7 +66,9 @@ function update() {
     title.textContent = o.title;
     const vals = document.createElement("td");
     vals.className = "values";
-    vals.textContent = o.values.map(numberText).join(" ");
+    // String(v): the shortest text that reads back as the same double. An output the rotation has
+    // none of (the Gibbs vector of a half turn) says why instead.
+    vals.textContent = o.error ? "none: " + o.error : o.values.map(String).join(" ");
     vals.title = o.columns.join(" ");
     const words = document.createElement("td");
     words.className = "convention";

@@ -5,7 +5,7 @@
 // qf_convert(request) takes and returns JSON text:
 //   request:  {"from": "quat", "convention": "frame", "seq": "zyx", "frame": "intrinsic",
 //              "degrees": false, "normalize": false, "values": "0.7071 0 0 -0.7071"}
-//   response: {"ok": true, "outputs": [{"id", "title", "convention", "columns", "values"}...],
+//   response: {"ok": true, "outputs": [{"id", "title", "convention", "columns", "values"[, "error"]}...],
 //              "gimbal_lock": bool, "svg": "<svg…>"}
 //          or {"ok": false, "field": "values" | "seq" | "from" | "convention", "error": "…"}
 #include <cmath>
@@ -111,10 +111,16 @@ nlohmann::json convert(const nlohmann::json& request) {
   for (const Output& o : kOutputs) {
     const Side out = side_of(o.format, o.convention, seq, frame, "convention");
     Record r;
-    write_pose(out, numeric, pose, false, r);
+    std::string unavailable;  // an output this rotation has none of: the Gibbs vector of a half turn
+    try {
+      write_pose(out, numeric, pose, false, r);
+    } catch (const Error& e) {
+      unavailable = e.what();
+      r.clear();
+    }
     std::vector<double> v(r.values.begin(), r.values.begin() + static_cast<std::ptrdiff_t>(r.count));
     std::string words = o.words;
-    if (o.format == Format::euler) {
+    if (o.format == Format::euler && unavailable.empty()) {
       lock = r.flag.value_or(false);
       const bool intrinsic = *out.frame == EulerFrame::intrinsic;
       words = fmt::format("{} {}: B is A turned about {}{}, {}, then {}{}", out.sequence_name,
@@ -124,8 +130,10 @@ nlohmann::json convert(const nlohmann::json& request) {
                           intrinsic ? ", each about the axis of the frame turned so far" : ", each about A's fixed axis");
     }
     std::vector<std::string> columns = column_names(out, true);
-    columns.resize(v.size());  // the gimbal-lock flag column is reported as "gimbal_lock" below
-    outputs.push_back({{"id", o.id}, {"title", o.title}, {"convention", words}, {"columns", columns}, {"values", v}});
+    if (o.format == Format::euler) columns.pop_back();  // the flag column: reported as "gimbal_lock" below
+    nlohmann::json row = {{"id", o.id}, {"title", o.title}, {"convention", words}, {"columns", columns}, {"values", v}};
+    if (!unavailable.empty()) row["error"] = unavailable;
+    outputs.push_back(std::move(row));
   }
 
   // The picture: A (faded) and B, with the turn that takes A onto B about its axis.

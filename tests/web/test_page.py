@@ -216,3 +216,21 @@ def test_the_page_shows_B_where_the_numbers_say():
         near = min(math.dist(image.getpixel((int(round(x)) + dx, int(round(y)) + dy)), colour)
                    for dx in range(-2, 3) for dy in range(-2, 3))
         assert near <= 70, f"{what}: no pixel near ({x:.0f}, {y:.0f}) is {colour} (closest {near:.0f})"
+
+
+def test_a_half_turn_shows_every_output_but_the_gibbs_vector():
+    """B = A turned 180° about z has no Gibbs vector (tan 90°): that row says so with the tool's
+    message, and every other row is still the tool's answer."""
+    values = "0 0 0 1"
+    outputs = run_page([{"from": "quat", "convention": "frame", "degrees": False, "values": values}])[0]["outputs"]
+    r = subprocess.run([TOOL, "convert", "--from", "quat", "--to", "gibbs", "--", *values.split()],
+                       capture_output=True, text=True)
+    assert r.returncode == 1
+    message = r.stderr.strip().removeprefix("quatframe: ")
+    assert outputs["gibbs"]["values"] == "none: " + message
+    others = {k: v for k, v in outputs.items() if k != "gibbs"}
+    for out_id, got in others.items():
+        extra = ["--to-seq", "zyx", "--intrinsic"] if out_id == "euler" else []
+        expected = tool_numbers(["--from", "quat", "--from-convention", "frame", *TOOL_FORMS[out_id], *extra, "--",
+                                 *values.split()])
+        assert page_numbers(got["values"]) == pytest.approx(expected, abs=1e-12), out_id
