@@ -200,7 +200,7 @@ Picture example_sheet(const View& view) {
   pic.line(p.at(-1.25 * axis_in_A), p.at(1.25 * axis_in_A), {kPurple, 3, true});
   pic.end_group();
   draw_turn(pic, p, Vec3::Zero(), axis_in_A, Vec3::UnitX(), rel.angle, 0.55, kOrange);
-  draw_triads(pic, p, {Triad{"A", Mat3::Identity(), Vec3::Zero(), true}, b, c}, 1.0, "step6-");
+  draw_triads(pic, p, {a, b, c}, 1.0, "step6-");
   pic.text({p.centre.x - 200, p.centre.y + 150}, "axis (purple): " + fmt_v(rel.axis_in_global) + " in C, " + fmt_v(axis_in_A) + " in A", 12,
            kPurple, Anchor::start);
   pic.end_group();
