@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 
@@ -34,10 +35,69 @@ enum class ErrorCode {
   bad_axes,          ///< axes that cannot serve: a Davenport axis parallel to the middle one, a skew dihedral axis
 };
 
-/// Thrown for bad input. `what()` is one sentence that says what was wrong and its value.
+namespace detail {
+/// `text` made safe to print on a terminal and whole as a C string: control characters (below
+/// 0x20, DEL, and the C1 controls U+0080–U+009F written in UTF-8), NUL and bytes that are not
+/// valid UTF-8 become `\0`, `\t`, `\n`, `\r` or `\xNN`; everything else, other UTF-8 text
+/// included ("°", "√"), is kept. A backslash is kept as it is, so escaping twice changes nothing:
+/// a message built from an escaped message stays the same.
+[[nodiscard]] inline std::string printable(std::string_view text) {
+  static constexpr char hex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  const auto escape = [&out](unsigned char b) {
+    switch (b) {
+      case 0: out += "\\0"; return;
+      case '\t': out += "\\t"; return;
+      case '\n': out += "\\n"; return;
+      case '\r': out += "\\r"; return;
+      default: out += "\\x"; out += hex[b >> 4]; out += hex[b & 15]; return;
+    }
+  };
+  const auto byte = [&text](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  const auto continuation = [&](std::size_t i) { return i < text.size() && (byte(i) & 0xC0) == 0x80; };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char b = byte(i);
+    if (b >= 0x20 && b < 0x7F) {
+      out += static_cast<char>(b);
+      ++i;
+      continue;
+    }
+    // A well-formed UTF-8 sequence (no overlong forms, no surrogates, at most U+10FFFF) is kept,
+    // but for U+0080–U+009F (C2 80 … C2 9F), which terminals may take as control characters.
+    std::size_t n = 0;
+    if (b >= 0xC2 && b <= 0xDF) n = 2;
+    else if (b >= 0xE0 && b <= 0xEF) n = 3;
+    else if (b >= 0xF0 && b <= 0xF4) n = 4;
+    bool ok = n != 0;
+    for (std::size_t k = 1; ok && k < n; ++k) ok = continuation(i + k);
+    if (ok && n == 3) {
+      const unsigned char b1 = byte(i + 1);
+      ok = !(b == 0xE0 && b1 < 0xA0) && !(b == 0xED && b1 >= 0xA0);
+    }
+    if (ok && n == 4) {
+      const unsigned char b1 = byte(i + 1);
+      ok = !(b == 0xF0 && b1 < 0x90) && !(b == 0xF4 && b1 >= 0x90);
+    }
+    if (ok && n == 2 && b == 0xC2 && byte(i + 1) < 0xA0) ok = false;
+    if (!ok) {
+      escape(b);
+      ++i;
+      continue;
+    }
+    out.append(text.substr(i, n));
+    i += n;
+  }
+  return out;
+}
+}  // namespace detail
+
+/// Thrown for bad input. `what()` is one sentence that says what was wrong and its value; any
+/// text from the input in it is escaped by detail::printable (no raw control characters, no NUL).
 class Error : public std::invalid_argument {
  public:
-  Error(ErrorCode code, const std::string& message) : std::invalid_argument(message), code_(code) {}
+  Error(ErrorCode code, const std::string& message)
+      : std::invalid_argument(detail::printable(message)), code_(code) {}
   [[nodiscard]] ErrorCode code() const noexcept { return code_; }
 
  private:
