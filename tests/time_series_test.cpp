@@ -155,6 +155,38 @@ TEST(TimeSeries, AConstantRateIsExact) {
   }
 }
 
+TEST(TimeSeries, LargeStepsBelowAHalfTurnAreExactEverywhere) {
+  // Issue 26: with 100° steps the end samples read 280°/s (the two-step Log wrapped: 200° read as
+  // 160° the other way). A constant rate ω, turned in B (Exp(ω t) ⊗ q0) or in A (q0 ⊗ Exp(ω t)),
+  // is ω at every sample, ends included, for steps of 100°, 170° and 179°, even and uneven times;
+  // the acceleration is 0. In double, the reference ω exact by construction.
+  using D = double;
+  using V = Eigen::Vector3d;
+  const V axis = V(0.3, -1.1, 0.6).normalized();
+  const Quaternion<D> q0 = Quaternion<D>(0.8, 0.1, -0.5, 0.3).normalized();
+  const D deg = 3.14159265358979323846 / 180;
+  for (const D step_deg : {100.0, 170.0, 179.0}) {
+    for (const bool uneven : {false, true}) {
+      std::vector<D> times = {0.0};
+      for (int k = 1; k < 9; ++k) times.push_back(times.back() + (uneven && k % 3 == 1 ? 0.55 : 1.0) * 0.02);
+      const V w = axis * (step_deg * deg / 0.02);  // the longest step turns step_deg
+      for (RateFrame frame : {RateFrame::to_frame, RateFrame::from_frame}) {
+        std::vector<Quaternion<D>> qs;
+        for (D t : times) {
+          const Quaternion<D> e = quatframe::so3::exp(V(w * t));
+          qs.push_back(frame == RateFrame::to_frame ? e * q0 : q0 * e);
+        }
+        const auto r = quatframe::angular_rates(times, qs, frame);
+        for (std::size_t k = 0; k < times.size(); ++k) {
+          EXPECT_LT((r.velocity[k] - w).norm() / w.norm(), 1e-12)
+              << step_deg << "° uneven " << uneven << " sample " << k << ": " << r.velocity[k].transpose();
+          EXPECT_LT(r.acceleration[k].norm() / (w.norm() / 0.02), 1e-11) << step_deg << "° sample " << k;
+        }
+      }
+    }
+  }
+}
+
 TEST(TimeSeries, BadSamplesAreNamed) {
   const std::vector<LD> t = {0, 1, 1, 3};
   const std::vector<Q> q(4);

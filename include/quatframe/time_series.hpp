@@ -19,7 +19,9 @@
 // ω's components (α is the same vector whether differentiated in A or in B, since ω × ω = 0):
 // second order inside, first order at the two samples at each end (which differentiate the
 // one-sided velocities). Each step must turn less than a half turn (otherwise the motion is
-// aliased: the sampling says nothing about which way it went).
+// aliased: the sampling says nothing about which way it went); every difference is built from
+// the single steps, so any step below a half turn is exact everywhere (two 170° steps at an end
+// are a 340° turn, not the 20° one back that their product's Log alone would say).
 #pragma once
 
 #include <cstddef>
@@ -84,6 +86,20 @@ std::vector<Vector3<T>> three_point_derivative(const std::vector<T>& t, const Di
   }
   return d;
 }
+/// The rotation vector of the same rotation as `v` (‖v‖ ≤ π) nearest to `guide`: v + 2πn·v̂ for
+/// the integer n that brings it closest (v̂ = guide's direction when v = 0, a whole turn).
+template <typename T>
+[[nodiscard]] Vector3<T> nearest_branch(const Vector3<T>& v, const Vector3<T>& guide) {
+  using std::floor;
+  const T two_pi = constant<T>(6.283185307179586476925286766559005768L);
+  const T theta = fast_norm(v);
+  const T g = fast_norm(guide);
+  if (!(theta > T(0)) && !(g > T(0))) return v;
+  const Vector3<T> axis = theta > T(0) ? Vector3<T>(v / theta) : Vector3<T>(guide / g);
+  const T n = floor((axis.dot(guide) - theta) / two_pi + T(0.5));
+  if (n == T(0)) return v;
+  return Vector3<T>(axis * T(theta + n * two_pi));
+}
 }  // namespace detail
 
 /// Angular velocity and acceleration of the samples q_A_B[k] at times[k] (see the file comment).
@@ -120,8 +136,19 @@ template <typename T>
   }
   const so3::Perturbation form = frame == RateFrame::to_frame ? so3::Perturbation::left : so3::Perturbation::right;
   AngularRates<T> r;
-  r.velocity = detail::three_point_derivative<T>(
-      times, [&](std::size_t k, std::size_t j) { return so3::minus(q[j], q[k], form); });
+  // Single-step logs d_k = q[k+1] ⊖ q[k], each below a half turn, so exact. The centred formula
+  // needs only them (q[k−1] ⊖ q[k] = −d_{k−1} exactly: Log of an inverse is minus the Log). The
+  // end formula needs the two-step f(h₁+h₂) = q[k±2] ⊖ q[k], which may exceed a half turn (two
+  // 100° steps): its Log is taken and moved onto the branch nearest the single steps' sum.
+  std::vector<Vector3<T>> step(n - 1);
+  for (std::size_t k = 0; k + 1 < n; ++k) step[k] = so3::minus(q[k + 1], q[k], form);
+  r.velocity = detail::three_point_derivative<T>(times, [&](std::size_t k, std::size_t j) -> Vector3<T> {
+    if (j == k + 1) return step[k];
+    if (j + 1 == k) return -step[j];
+    // j = k ± 2 (an end): the two steps' sum s guides the branch of the two-step Log.
+    const Vector3<T> s = j > k ? Vector3<T>(step[k] + step[k + 1]) : Vector3<T>(-(step[j] + step[j + 1]));
+    return detail::nearest_branch(so3::minus(q[j], q[k], form), s);
+  });
   r.acceleration = detail::three_point_derivative<T>(
       times, [&](std::size_t k, std::size_t j) { return Vector3<T>(r.velocity[j] - r.velocity[k]); });
   return r;
