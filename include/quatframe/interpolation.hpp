@@ -21,8 +21,9 @@ enum class Extrapolation {
 /// 4-vectors taken from θ/2 = atan(‖q1 − q0‖ / ‖q1 + q0‖) (and sin θ from the same two norms),
 /// never from acos of the dot product: exact when q0 and q1 are nearly equal (θ keeps its
 /// relative precision, and the weights tend to 1 − s and s) and when they are nearly opposite
-/// (nearly equal after the sign flip). s outside [0, 1] extrapolates along the same geodesic.
-/// Inputs are not checked; the result is unit to a few ε.
+/// (nearly equal after the sign flip). s outside [0, 1] extrapolates along the same geodesic
+/// (normalised there: unit to a few ε for any finite s). Inputs are not checked (unit inputs
+/// give a unit result); a NaN s throws Error(non_finite).
 template <typename T>
 [[nodiscard]] Quaternion<T> slerp(const Quaternion<T>& q0, const Quaternion<T>& q1, const T& s) {
   using std::atan;
@@ -44,7 +45,12 @@ template <typename T>
   const T inv_sin = (dn * dn + s2) / (T(2) * dn * sn);
   const T wa = sin((T(1) - s) * theta) * inv_sin;
   const T wb = sin(s * theta) * inv_sin;
-  return Quaternion<T>::from_wxyz(wa * a + wb * b);
+  const Quaternion<T> r = Quaternion<T>::from_wxyz(wa * a + wb * b);
+  if (s >= T(0) && s <= T(1)) return r;
+  // Far outside [0, 1] the arguments (1 − s)θ and sθ are rounded apart (by ε·|s|θ), and the blend
+  // is off the unit sphere by as much (1e-5 at s = 1e12); it is still in the plane of q0 and q1,
+  // so normalising puts it back on their geodesic.
+  return r.normalized();
 }
 
 /// Normalised linear interpolation along the shorter arc: (1−s)·q0 + s·q1, normalised. Cheaper

@@ -19,6 +19,33 @@ using Vector4 = Eigen::Matrix<T, 4, 1>;
 template <typename T>
 using Matrix3 = Eigen::Matrix<T, 3, 3>;
 
+namespace detail {
+/// ‖v‖ without overflow or underflow: the plain √(v·v) when squaring the largest component can
+/// neither overflow nor go subnormal (about 1e-150 to 1e150 in double), else scaled by it first,
+/// so that components of 1e-161 or 1e231 keep full precision.
+template <typename T, int N>
+[[nodiscard]] T safe_norm(const Eigen::Matrix<T, N, 1>& v) {
+  using std::sqrt;
+  using Real = typename Eigen::NumTraits<T>::Real;
+  static const Real lo = Real(4) * sqrt((std::numeric_limits<Real>::min)() / Eigen::NumTraits<Real>::epsilon());
+  static const Real hi = sqrt(Eigen::NumTraits<Real>::highest()) / Real(4);
+  const T largest = v.cwiseAbs().maxCoeff();
+  if (largest == T(0)) return T(0);
+  if (largest > T(lo) && largest < T(hi)) return sqrt(v.squaredNorm());
+  const Eigen::Matrix<T, N, 1> scaled = v / largest;
+  return largest * sqrt(scaled.squaredNorm());
+}
+
+/// Whether a sum of squares s can be square-rooted as it is: it neither overflowed nor lost more
+/// than ε relatively to underflowed terms (s > min/ε). Otherwise safe_norm rescales.
+template <typename T>
+[[nodiscard]] bool plain_square_sum(const T& s) {
+  using Real = base_real_t<T>;
+  return s > T((std::numeric_limits<Real>::min)() / std::numeric_limits<Real>::epsilon()) &&
+         s <= T((std::numeric_limits<Real>::max)());
+}
+}  // namespace detail
+
 /// A quaternion q = w + x·i + y·j + z·k, stored and written scalar first: (w, x, y, z) =
 /// (q1, q2, q3, q4) in the seed. Any value, not only unit ones; the default is the identity.
 template <typename T>
@@ -58,9 +85,14 @@ class Quaternion {
   [[nodiscard]] T squared_norm() const noexcept(detail::nothrow_scalar<T>) {
     return w_ * w_ + x_ * x_ + y_ * y_ + z_ * z_;
   }
+  /// ‖q‖ without overflow or underflow: the plain √(q·q) when the sum of squares is in range
+  /// (one compare), else scaled by the largest |component| first, so that ‖(1e200, 0, 0, 1e200)‖
+  /// is 1.41e200 and ‖(1e-200, …)‖ is not 0. NaN for a NaN, ∞ for an infinity.
   [[nodiscard]] T norm() const noexcept(detail::nothrow_scalar<T>) {
     using std::sqrt;
-    return sqrt(squared_norm());
+    const T n2 = squared_norm();
+    if (detail::plain_square_sum(n2) || !detail::all_finite(wxyz())) return sqrt(n2);
+    return detail::safe_norm(wxyz());
   }
 
   /// q* = (w, −x, −y, −z).
@@ -68,17 +100,37 @@ class Quaternion {
     return Quaternion(w_, -x_, -y_, -z_);
   }
 
-  /// q⁻¹ = q* / ‖q‖². Throws Error(zero_norm) for a zero quaternion, Error(non_finite) for NaN/Inf.
+  /// q⁻¹ = q* / ‖q‖². Throws Error(zero_norm) for a zero quaternion, Error(non_finite) for NaN/Inf,
+  /// Error(out_of_range) when ‖q‖ is so small (below ≈ 1/DBL_MAX) that 1/‖q‖ overflows. Any other
+  /// finite q works, ‖q‖² out of range or not (q is then scaled by its largest |component| first).
   [[nodiscard]] Quaternion inverse() const {
-    const T n2 = checked_squared_norm("quaternion to invert");
-    return Quaternion(w_ / n2, -x_ / n2, -y_ / n2, -z_ / n2);
+    const T n2 = squared_norm();
+    if (detail::plain_square_sum(n2)) return Quaternion(w_ / n2, -x_ / n2, -y_ / n2, -z_ / n2);
+    T largest;
+    const Quaternion u = scaled_by_largest("quaternion to invert", largest);
+    const T u2 = u.squared_norm();  // in [1, 4]
+    Quaternion r(u.w_ / u2 / largest, -u.x_ / u2 / largest, -u.y_ / u2 / largest, -u.z_ / u2 / largest);
+    if (!detail::all_finite(r.wxyz())) {
+      ::quatframe::detail::raise(ErrorCode::out_of_range, "quaternion to invert has norm " + detail::str(norm()) +
+                                                              ": its inverse is out of the floating-point range");
+    }
+    return r;
   }
 
-  /// q / ‖q‖. Throws Error(zero_norm) for a zero quaternion, Error(non_finite) for NaN/Inf.
+  /// q / ‖q‖. Throws Error(zero_norm) for a zero quaternion, Error(non_finite) for NaN/Inf; any
+  /// other q works, however large or small (scaled by its largest |component| first when ‖q‖²
+  /// would overflow or underflow; the common case costs one compare more).
   [[nodiscard]] Quaternion normalized() const {
     using std::sqrt;
-    const T n = sqrt(checked_squared_norm("quaternion to normalise"));
-    return Quaternion(w_ / n, x_ / n, y_ / n, z_ / n);
+    const T n2 = squared_norm();
+    if (detail::plain_square_sum(n2)) {
+      const T n = sqrt(n2);
+      return Quaternion(w_ / n, x_ / n, y_ / n, z_ / n);
+    }
+    T largest;
+    const Quaternion u = scaled_by_largest("quaternion to normalise", largest);
+    const T n = sqrt(u.squared_norm());  // in [1, 2]
+    return Quaternion(u.w_ / n, u.x_ / n, u.y_ / n, u.z_ / n);
   }
   /// Normalises in place; throws as normalized().
   void normalize() { *this = normalized(); }
@@ -99,14 +151,16 @@ class Quaternion {
   }
 
  private:
-  [[nodiscard]] T checked_squared_norm(const char* what) const {
+  /// q / max|component| (its largest |component| is 1), the maximum into `largest`, for the rare
+  /// q whose squared norm is out of range. Throws Error(non_finite) for NaN/Inf, Error(zero_norm) for 0.
+  [[nodiscard]] Quaternion scaled_by_largest(const char* what, T& largest) const {
     detail::require_finite(what, w_, x_, y_, z_);
-    T n2 = squared_norm();  // not const: returned by move (an AutoDiff or Jet scalar is not trivial)
-    if (!(n2 > T(0))) {
+    largest = wxyz().cwiseAbs().maxCoeff();
+    if (!(largest > T(0))) {
       ::quatframe::detail::raise(ErrorCode::zero_norm,
                                  std::string(what) + " is zero: it has no inverse and no direction");
     }
-    return n2;
+    return Quaternion(w_ / largest, x_ / largest, y_ / largest, z_ / largest);
   }
 
   T w_, x_, y_, z_;
@@ -152,31 +206,6 @@ bool operator!=(const Quaternion<T>& a, const Quaternion<T>& b) noexcept(detail:
 }
 
 namespace detail {
-/// ‖v‖ without overflow or underflow: the plain √(v·v) when squaring the largest component can
-/// neither overflow nor go subnormal (about 1e-150 to 1e150 in double), else scaled by it first,
-/// so that components of 1e-161 or 1e231 keep full precision.
-template <typename T, int N>
-[[nodiscard]] T safe_norm(const Eigen::Matrix<T, N, 1>& v) {
-  using std::sqrt;
-  using Real = typename Eigen::NumTraits<T>::Real;
-  static const Real lo = Real(4) * sqrt((std::numeric_limits<Real>::min)() / Eigen::NumTraits<Real>::epsilon());
-  static const Real hi = sqrt(Eigen::NumTraits<Real>::highest()) / Real(4);
-  const T largest = v.cwiseAbs().maxCoeff();
-  if (largest == T(0)) return T(0);
-  if (largest > T(lo) && largest < T(hi)) return sqrt(v.squaredNorm());
-  const Eigen::Matrix<T, N, 1> scaled = v / largest;
-  return largest * sqrt(scaled.squaredNorm());
-}
-
-/// Whether a sum of squares s can be square-rooted as it is: it neither overflowed nor lost more
-/// than ε relatively to underflowed terms (s > min/ε). Otherwise safe_norm rescales.
-template <typename T>
-[[nodiscard]] bool plain_square_sum(const T& s) {
-  using Real = base_real_t<T>;
-  return s > T((std::numeric_limits<Real>::min)() / std::numeric_limits<Real>::epsilon()) &&
-         s <= T((std::numeric_limits<Real>::max)());
-}
-
 /// ‖v‖: the plain square root of v·v where that is exact to rounding, else safe_norm.
 template <typename T, int N>
 [[nodiscard]] T fast_norm(const Eigen::Matrix<T, N, 1>& v) {

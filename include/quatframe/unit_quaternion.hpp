@@ -21,7 +21,7 @@ template <typename T>
   if (!(detail::is_finite(q.w()) && detail::is_finite(q.x()) && detail::is_finite(q.y()) && detail::is_finite(q.z()))) {
     return ErrorCode::non_finite;
   }
-  const T n = sqrt(q.squared_norm());
+  const T n = q.norm();  // scaled when ‖q‖² is out of range: (1e-200, 0, 0, 0) is not zero
   if (n == T(0)) return ErrorCode::zero_norm;
   if (abs(n - T(1)) > tol) return ErrorCode::not_unit;
   return std::nullopt;
@@ -40,7 +40,7 @@ void check_unit_quaternion(const Quaternion<T>& q, const T& tol = default_tolera
     case ErrorCode::zero_norm:
       ::quatframe::detail::raise(*problem, "quaternion is zero: (0, 0, 0, 0) is no rotation");
     default:
-      ::quatframe::detail::raise(*problem, "quaternion norm is " + detail::str(T(sqrt(q.squared_norm()))) +
+      ::quatframe::detail::raise(*problem, "quaternion norm is " + detail::str(q.norm()) +
                                                ", not 1 (tolerance " + detail::str(tol) + ")");
   }
 }
