@@ -1,6 +1,7 @@
 // Euler angles, all 12 sequences, intrinsic and extrinsic. The reference is a product of
 // elementary matrices written out here, independent of the quaternion code under test.
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <random>
 #include <string>
@@ -204,6 +205,15 @@ TEST(Euler, FromMatrixNearGimbalLockKeepsTheMatrixPrecision) {
       EXPECT_NEAR(e.lock_distance, (1 - f) * pi / 2, 1e-15);
     }
   }
+  // KDL's frames test (TestRotation2) at (10°, 20°, 30°): RPY(a, b, c) = R_z(c) R_y(b) R_x(a) is
+  // extrinsic xyz, EulerZYX and EulerZYZ are intrinsic zyx and zyz; each rebuilt to 1e-14.
+  const double d = pi / 180;
+  for (const char* name : {"xyz", "zyx", "zyz"}) {
+    const EulerFrame f = std::string(name) == "xyz" ? EulerFrame::extrinsic : EulerFrame::intrinsic;
+    const V a(10 * d, 20 * d, 30 * d);
+    const auto e = quatframe::euler_from_matrix(reference_A_B(a, EulerSequence::parse(name), f), EulerSequence::parse(name), f);
+    EXPECT_TRUE(qf_test::near_mat(e.angles, a, 1e-14)) << name;
+  }
   // Every sequence and frame, both locks, distances 1e-3 … 1e-10.
   for (const Case& c : all_cases()) {
     const auto seq = EulerSequence::parse(c.name);
@@ -223,6 +233,58 @@ TEST(Euler, FromMatrixNearGimbalLockKeepsTheMatrixPrecision) {
       }
     }
   }
+}
+
+/// reference_A_B in long double, for a rebuild whose own rounding is below double's.
+Eigen::Matrix<long double, 3, 3> reference_A_B_wide(const V& a, EulerSequence s, EulerFrame f) {
+  const auto el = [](int axis, long double t) {
+    const long double c = std::cos(t), sn = std::sin(t);
+    Eigen::Matrix<long double, 3, 3> m;
+    if (axis == 0) m << 1, 0, 0, 0, c, -sn, 0, sn, c;
+    if (axis == 1) m << c, 0, sn, 0, 1, 0, -sn, 0, c;
+    if (axis == 2) m << c, -sn, 0, sn, c, 0, 0, 0, 1;
+    return m;
+  };
+  const auto r1 = el(s.axis(0), a(0)), r2 = el(s.axis(1), a(1)), r3 = el(s.axis(2), a(2));
+  const Eigen::Matrix<long double, 3, 3> B_A = f == EulerFrame::intrinsic ? (r1 * r2 * r3).eval() : (r3 * r2 * r1).eval();
+  return B_A.transpose();
+}
+
+TEST(Euler, FromNoisyMatrixRebuildsItAtAnyDistanceFromTheLock) {
+  // Issue 26: 4e-16 rad from a lock the old code took atan2 of two noise-level entries for both
+  // outer angles and rebuilt the matrix with errors up to 0.98 (≈ ε/distance). Now, for every
+  // sequence and frame, both locks, distances from 0 to 0.3 rad, and matrices with ε-level noise
+  // (from a quaternion; entries perturbed by up to 3ε and not re-orthonormalised; re-orthonormalised
+  // through a quaternion), the angles rebuild the matrix (in long double) to a few ε.
+  std::mt19937_64 rng(26);
+  std::uniform_real_distribution<double> u(-pi, pi);
+  std::uniform_int_distribution<int> noise(-3, 3);
+  double worst = 0;
+  for (const Case& c : all_cases()) {
+    const auto seq = EulerSequence::parse(c.name);
+    const std::vector<double> locks = seq.is_proper() ? std::vector<double>{0.0, pi} : std::vector<double>{-pi / 2, pi / 2};
+    for (double lock : locks) {
+      for (double delta : {0.0, 1e-18, 1e-16, 4e-16, 1e-15, 3e-15, 1e-14, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 0.3}) {
+        for (int trial = 0; trial < 6; ++trial) {
+          const double middle = lock > 0 ? lock - delta : lock + delta;
+          const V a(u(rng), middle, u(rng));
+          const M from_q = quatframe::matrix_from_euler(a, seq, c.frame);
+          M perturbed = from_q;
+          for (int e = 0; e < 9; ++e) perturbed(e) += noise(rng) * eps * std::max(std::abs(perturbed(e)), 0.5);
+          const M reortho = quatframe::matrix_from_quaternion(
+              quatframe::quaternion_from_matrix_unchecked(perturbed).normalized());
+          for (const M& m : {from_q, perturbed, reortho}) {
+            const auto e = quatframe::euler_from_matrix(m, seq, c.frame);
+            const double err = static_cast<double>(
+                (reference_A_B_wide(e.angles, seq, c.frame) - m.cast<long double>()).cwiseAbs().maxCoeff());
+            worst = std::max(worst, err);
+            EXPECT_LE(err, 8 * eps) << label(c) << " lock " << lock << " delta " << delta;
+          }
+        }
+      }
+    }
+  }
+  std::cout << "worst rebuild error " << worst / eps << " eps\n";
 }
 
 TEST(Euler, FromMatrixAgreesWithTheQuaternionRouteAwayFromTheLock) {

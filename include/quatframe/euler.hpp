@@ -340,11 +340,19 @@ template <typename T>
 
 namespace detail {
 /// Euler angles read from the entries of ^A_B M (not validated; `m` should be orthonormal).
-/// With R = mᵀ the active matrix ^B_A M = R_k(e2) · R_j(e1) · R_i(e0) (the plan's extrinsic
-/// form), each angle is the atan2 of two entries that are single products of sines and cosines
-/// (Shoemake, "Euler angle conversion", Graphics Gems IV, 1994, the parity written out). Near a
-/// lock those entries are small and keep their relative precision, so the angles keep the
-/// precision the matrix holds; the sums of entries a quaternion is made of do not.
+/// With R = mᵀ the active matrix ^B_A M = R_k(e2) · R_j(e1) · R_i(e0) (Tait–Bryan; proper:
+/// R_i(e2) · R_j(e1) · R_i(e0)), the plan's extrinsic form. The middle angle is atan2(sin, cos)
+/// of one entry and the hypot of the two entries that hold the other factor (never asin or
+/// acos). The caller's third angle (e2 extrinsic, e0 intrinsic) is the atan2 of the two entries
+/// that are single products of sines and cosines (Shoemake, "Euler angle conversion", Graphics
+/// Gems IV, 1994), which keep their relative precision near a lock (KDL's cases: the angles to
+/// 1e-14 at 1.6e-10 rad from it). The caller's first angle is not read from its own product
+/// entries, which near a lock are both noise (cos e1 · (sin, cos) ≈ ε: atan2 of them is any
+/// angle): the third's turn is taken out of R and the first read from the row or column that is
+/// left with the cosine and sine of the first alone (as Day, "Extracting Euler angles from a
+/// rotation matrix", Insomniac Games, 2012). Near the lock that is the well-conditioned sum or
+/// difference of the two outer angles minus the third, so the three rebuild R to a few ε at any
+/// distance from the lock, for a noisy R too; at the lock to rounding the third is 0.
 template <typename T>
 [[nodiscard]] LockReport<T> euler_from_matrix_entries(const Matrix3<T>& m, const EulerPlan& plan,
                                                       const T& lock_tolerance, T* angles) {
@@ -358,43 +366,50 @@ template <typename T>
   const int i = plan.i, j = plan.j, k = plan.k;  // proper: k is the third axis, not i
   const T s = T(plan.sign);
   const T snap = T(2) * gimbal_snap_tolerance<T>();  // the lock to rounding: 4ε on sin(distance)
+  // The left factor's axis L (k Tait–Bryan, i proper) turns e_j into cos·e_j + σ·sin·e_m.
+  const int mm = plan.proper ? k : i;
+  const T sigma = plan.proper ? s : T(-s);
   T e0, e1, e2, distance;
   bool snapped;
   if (plan.proper) {
-    // R = R_i(e2) R_j(e1) R_i(e0): R_ii = cos e1, (R_ij, s·R_ik) = sin e1 (sin e0, cos e0),
-    // (R_ji, −s·R_ki) = sin e1 (sin e2, cos e2).
+    // R_ii = cos e1, (R_ij, s·R_ik) = sin e1 (sin e0, cos e0), (R_ji, −s·R_ki) = sin e1 (sin e2, cos e2).
     const T sin_middle = length(R(i, j), R(i, k));
     e1 = atan2(sin_middle, R(i, i));
     distance = atan2(sin_middle, abs(R(i, i)));
     snapped = sin_middle <= snap;
-    if (snapped) {
-      // R = R_j(e1) R_i(e0) (intrinsic callers: R_i(e2) R_j(e1)); row or column j holds the turn.
-      if (plan.extrinsic) {
-        e0 = atan2(-s * R(j, k), R(j, j)), e2 = T(0);
-      } else {
-        e0 = T(0), e2 = atan2(s * R(k, j), R(j, j));
-      }
-    } else {
-      e0 = atan2(R(i, j), s * R(i, k));
-      e2 = atan2(R(j, i), -s * R(k, i));
-    }
   } else {
-    // R = R_k(e2) R_j(e1) R_i(e0): −s·R_ki = sin e1, (s·R_kj, R_kk) = cos e1 (sin e0, cos e0),
-    // (s·R_ji, R_ii) = cos e1 (sin e2, cos e2).
+    // −s·R_ki = sin e1, (s·R_kj, R_kk) = cos e1 (sin e0, cos e0), (s·R_ji, R_ii) = cos e1 (sin e2, cos e2).
     const T cos_middle = length(R(i, i), R(j, i));
     e1 = atan2(-s * R(k, i), cos_middle);
     distance = atan2(cos_middle, abs(R(k, i)));
     snapped = cos_middle <= snap;
+  }
+  if (plan.extrinsic) {
+    // The third is e2 (from its product entries, or 0 at the lock); then R_L(e2)ᵀ R = R_j(e1) R_i(e0),
+    // whose row j is row j of R_i(e0): (cos e0 at j, −s·sin e0 at k).
     if (snapped) {
-      if (plan.extrinsic) {
-        e0 = atan2(-s * R(j, k), R(j, j)), e2 = T(0);
-      } else {
-        e0 = T(0), e2 = atan2(-s * R(i, j), R(j, j));
-      }
+      e2 = T(0);
     } else {
-      e0 = atan2(s * R(k, j), R(k, k));
-      e2 = atan2(s * R(j, i), R(i, i));
+      e2 = plan.proper ? T(atan2(R(j, i), -s * R(k, i))) : T(atan2(s * R(j, i), R(i, i)));
     }
+    T s2, c2;
+    sin_cos(e2, s2, c2);
+    const T row_jk = c2 * R(j, k) + sigma * s2 * R(mm, k);
+    const T row_jj = c2 * R(j, j) + sigma * s2 * R(mm, j);
+    e0 = atan2(-s * row_jk, row_jj);
+  } else {
+    // The third is e0; then R R_i(e0)ᵀ = R_L(e2) R_j(e1), whose column j is R_L(e2) e_j =
+    // cos e2 · e_j + σ sin e2 · e_m.
+    if (snapped) {
+      e0 = T(0);
+    } else {
+      e0 = plan.proper ? T(atan2(R(i, j), s * R(i, k))) : T(atan2(s * R(k, j), R(k, k)));
+    }
+    T s0, c0;
+    sin_cos(e0, s0, c0);
+    const T col_mj = c0 * R(mm, j) - s * s0 * R(mm, k);
+    const T col_jj = c0 * R(j, j) - s * s0 * R(j, k);
+    e2 = atan2(sigma * col_mj, col_jj);
   }
   if (snapped) {
     const T pi = constant<T>(3.141592653589793238462643383279502884L);
