@@ -532,6 +532,55 @@ TEST(FrameBuffer, TheCacheWindowBoundsEachLink) {
   expect_pose(b.lookup("odom", "base", 4500ms).target_from_source, ros_pose(450, 0, 0), 1e-12);
 }
 
+
+TEST(FrameBuffer, AnyCacheTimeAndAnyStampWithoutOverflow) {
+  // FrameBuffer{nanoseconds::max()} computed newest − cache_time, which overflowed (UBSan) and
+  // refused or dropped samples as too old; any window and any stamp must work.
+  constexpr ns lo = ns::min(), hi = ns::max();
+  for (const ns window : {hi, hi - 1ns, ns(std::numeric_limits<std::int64_t>::max() / 2 + 1)}) {
+    FrameBuffer b(window);
+    EXPECT_EQ(b.cache_time(), window);
+    EXPECT_EQ(b.set_transform("odom", "base", -5s, ros_pose(-5, 0, 0)), Insert::added);
+    EXPECT_EQ(b.set_transform("odom", "base", -1s, ros_pose(-1, 0, 0)), Insert::added);
+    EXPECT_EQ(b.set_transform("odom", "base", -3s, ros_pose(-3, 0, 0)), Insert::added);
+    EXPECT_EQ(b.set_transform("odom", "base", 1s, ros_pose(1, 0, 0)), Insert::added);
+    EXPECT_EQ(b.sample_count("base"), 4U) << window.count();
+    expect_pose(b.lookup("odom", "base", -2s).target_from_source, ros_pose(-2, 0, 0), 1e-12);
+    // The oldest stamp is more than the largest window before 1 s: too old, whatever the window.
+    EXPECT_EQ(b.set_transform("odom", "base", lo, ros_pose(-9, 0, 0)), Insert::too_old);
+  }
+  // Half the range in one link (the largest window keeps both ends): the interpolation's
+  // differences of stamps stay exact.
+  FrameBuffer all(hi);
+  EXPECT_EQ(all.set_transform("odom", "base", lo, ros_pose(0, 0, 0)), Insert::added);
+  EXPECT_EQ(all.set_transform("odom", "base", -1ns, ros_pose(2, 0, 0)), Insert::added);
+  EXPECT_EQ(all.sample_count("base"), 2U);
+  expect_pose(all.lookup("odom", "base", lo / 2).target_from_source, ros_pose(1, 0, 0), 1e-12);
+  expect_pose(all.lookup("odom", "base", lo).target_from_source, ros_pose(0, 0, 0), 0);
+  EXPECT_EQ(all.latest_common_time("odom", "base"), -1ns);
+  EXPECT_EQ(all.set_transform("odom", "base", 0ns, ros_pose(2, 0, 0)), Insert::added);
+  EXPECT_EQ(all.sample_count("base"), 2U);  // lo is now more than the window before the newest: dropped
+  EXPECT_EQ(all.time_range("base")->first, -1ns);
+  // An ordinary window at the ends of the type: the newest minus the window saturates.
+  FrameBuffer ten;
+  EXPECT_EQ(ten.set_transform("odom", "base", lo + 1s, ros_pose(1, 0, 0)), Insert::added);
+  EXPECT_EQ(ten.set_transform("odom", "base", lo, ros_pose(0, 0, 0)), Insert::added);
+  EXPECT_EQ(ten.sample_count("base"), 2U);
+  EXPECT_EQ(ten.set_transform("odom", "base", hi, ros_pose(0, 0, 0)), Insert::added);
+  EXPECT_EQ(ten.sample_count("base"), 1U);  // the two old ones are far outside 10 s
+  EXPECT_EQ(ten.set_transform("odom", "base", lo, ros_pose(0, 0, 0)), Insert::too_old);
+  // Windows that cannot be: refused, saying why.
+  for (const ns window : {0ns, -1ns, lo}) {
+    try {
+      FrameBuffer b(window);
+      ADD_FAILURE() << window.count() << " accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::out_of_range);
+      EXPECT_EQ(std::string(e.what()), "cache time must be positive, got " + std::to_string(window.count()) + " ns");
+    }
+  }
+}
+
 #if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 TEST(FrameBuffer, TenMillionSamplesInConstantMemory) {
   // 1e7 samples at 1 kHz (2.8 hours) into a 10 s window: the heap in use after 1e6 and after

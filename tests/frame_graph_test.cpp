@@ -1,7 +1,9 @@
 // The runtime frame graph: the seed's frames, chains with origins, errors, moving frames.
 // References: the seed's numbers (READING.md) and hand-computed poses.
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "test_helpers.hpp"
 
@@ -173,6 +175,117 @@ TEST(FrameGraph, LatestCommonTimeOfAPath) {
   g.add_moving_frame("drone", "world", 0);
   EXPECT_EQ(qf_test::code_of([&] { (void)g.latest_common_time("drone", "world"); }), ErrorCode::out_of_range);
   EXPECT_EQ(qf_test::code_of([&] { g.add_root("/map"); }), ErrorCode::bad_frame_name);
+}
+
+
+// ---------------------------------------------------------------- issue 26: bounded on any input
+
+TEST(FrameGraph, FramesWalksADeepChainWithoutRecursion) {
+  // frames() recursed once per level (and scanned every frame at each): 200 000 levels overflowed.
+  FrameGraph g;
+  g.add_root("f0");
+  const int n = 200000;
+  for (int i = 1; i < n; ++i) g.add_frame("f" + std::to_string(i), "f" + std::to_string(i - 1), RT::identity());
+  const auto list = g.frames();
+  ASSERT_EQ(list.size(), static_cast<std::size_t>(n));
+  for (int i = 0; i < n; i += 9999) {
+    EXPECT_EQ(list[static_cast<std::size_t>(i)].name, "f" + std::to_string(i));
+    EXPECT_EQ(list[static_cast<std::size_t>(i)].depth, i);
+  }
+  EXPECT_TRUE(qf_test::same_rotation(g.lookup("f0", "f199999").rotation, Q(), 0));
+}
+
+TEST(FrameGraph, FramesListsManySiblingsOnce) {
+  // Each frame scanned all others for its children: 100 000 siblings took minutes. The order is
+  // each tree depth first, children in the order added, interleaved trees included.
+  FrameGraph g;
+  g.add_root("world");
+  g.add_root("other");
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) {
+    g.add_frame("s" + std::to_string(i), i % 2 == 0 ? "world" : "other", RT::identity());
+    if (i == 10) g.add_frame("child_of_s3", "s3", RT::identity());
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const auto list = g.frames();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(list.size(), static_cast<std::size_t>(n + 3));
+  EXPECT_EQ(list[0].name, "world");
+  EXPECT_EQ(list[1].name, "s0");
+  EXPECT_EQ(list[2].name, "s2");
+  EXPECT_EQ(list[3].name, "s4");
+  EXPECT_EQ(list[n / 2 + 1].name, "other");
+  EXPECT_EQ(list[n / 2 + 2].name, "s1");
+  EXPECT_EQ(list[n / 2 + 3].name, "s3");
+  EXPECT_EQ(list[n / 2 + 4].name, "child_of_s3");
+  EXPECT_EQ(list[n / 2 + 4].depth, 2);
+  EXPECT_EQ(list[n / 2 + 5].name, "s5");
+  // Linear: well under a second here; the quadratic scan took minutes. (The generous bound is
+  // there so that the test fails, rather than hangs, if it ever comes back.)
+  EXPECT_LT(seconds, 20.0);
+}
+
+TEST(FrameGraph, ASecondSampleAtTheSameTimeIsAnError) {
+  // It silently replaced the first.
+  FrameGraph g;
+  g.add_root("world");
+  g.add_moving_frame("robot", "world", 0);
+  g.add_sample("robot", 2.0, RT{Q(), V(1, 0, 0)});
+  g.add_sample("robot", 1.0, RT{Q(), V(0, 0, 0)});
+  try {
+    g.add_sample("robot", 2.0, RT{Q(), V(5, 0, 0)});
+    FAIL() << "accepted";
+  } catch (const quatframe::Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::not_increasing);
+    EXPECT_STREQ(e.what(), "moving frame 'robot' already has a sample at time 2: each sample needs its own time");
+  }
+  EXPECT_EQ(g.sample_count("robot"), 2u);
+  EXPECT_EQ(g.lookup("world", "robot", 2.0).translation.x(), 1.0);
+}
+
+TEST(FrameGraph, TimeArithmeticAtTheEndsOfTheDoubles) {
+  FrameGraph g;
+  g.add_root("world");
+  // Samples 5e-324 s apart (the smallest double): every lookup between or beyond them is a unit
+  // rotation, or an error that says why.
+  g.add_moving_frame("tiny", "world", 0);
+  g.add_sample("tiny", 0.0, RT{Q(), V(0, 0, 0)});
+  g.add_sample("tiny", 5e-324, turned(V(0, 0, 1), 3.0, V(1, 0, 0)));
+  for (const double t : {-1.0, -1e-300, 0.0, 5e-324, 1e-320, 1e-300, 1e-10, 1.0, 1e300}) {
+    try {
+      const RT x = g.lookup("world", "tiny", t, quatframe::Extrapolation::allow);
+      EXPECT_NEAR(x.rotation.norm(), 1.0, 4 * eps) << t;
+      EXPECT_TRUE(x.translation.allFinite()) << t;
+    } catch (const quatframe::Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::out_of_range) << t << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find("too far"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(code_of([&] { (void)g.lookup("world", "tiny", 1e300, quatframe::Extrapolation::allow); }),
+            ErrorCode::out_of_range);
+  // Samples at ∓1e308: their difference overflows a double, and the interpolation was 0 everywhere.
+  g.add_moving_frame("wide", "world", 0);
+  g.add_sample("wide", -1e308, RT{Q(), V(0, 0, 0)});
+  g.add_sample("wide", 1e308, RT{Q(), V(2, 0, 0)});
+  EXPECT_NEAR(g.lookup("world", "wide", 0.0).translation.x(), 1.0, 4 * eps);
+  EXPECT_NEAR(g.lookup("world", "wide", 5e307).translation.x(), 1.5, 4 * eps);
+  // Origins at ±1e308: the interpolated origin is finite (the difference of the two overflowed).
+  g.add_moving_frame("far", "world", 0);
+  g.add_sample("far", 0.0, RT{Q(), V(-1e308, 0, 0)});
+  g.add_sample("far", 1.0, RT{Q(), V(1e308, 0, 0)});
+  EXPECT_NEAR(g.lookup("world", "far", 0.75).translation.x(), 0.5e308, 1e294);
+  // An origin that overflows on the way up is an error, not an infinity.
+  g.add_frame("a", "world", RT{Q(), V(1.5e308, 0, 0)});
+  g.add_frame("b", "a", RT{Q(), V(1.5e308, 0, 0)});
+  EXPECT_EQ(code_of([&] { (void)g.lookup("world", "b"); }), ErrorCode::non_finite);
+  // A window of any size, infinite included, keeps what it should.
+  g.add_moving_frame("forever", "world", std::numeric_limits<double>::max());
+  g.add_sample("forever", -1e308, RT::identity());
+  g.add_sample("forever", 5e307, RT::identity());
+  EXPECT_EQ(g.sample_count("forever"), 2u);
+  g.add_sample("forever", 1e308, RT::identity());  // 2e308 after the first: beyond the largest window
+  EXPECT_EQ(g.sample_count("forever"), 2u);
+  EXPECT_EQ(g.time_range("forever").first, 5e307);
 }
 
 }  // namespace

@@ -2,8 +2,11 @@
 // (the error must name the file, the line and the key).
 #include <cmath>
 #include <fstream>
+#include <algorithm>
 #include <limits>
+#include <random>
 #include <string>
+#include <vector>
 
 #include <quatframe/frames_file.hpp>
 
@@ -187,5 +190,118 @@ TEST(FramesFile, HostileInputs) {
     EXPECT_STREQ(e.what(), "/nonexistent/frames.toml:0: cannot open the file");
   }
 }
+
+
+// ---------------------------------------------------------------- issue 26: bounded on any input
+
+namespace issue26 {
+
+/// The FrameFileError that parsing `text` throws (a test failure when it loads).
+FrameFileError error_of(const std::string& text) {
+  try {
+    (void)quatframe::parse_frames(text, "big.toml");
+  } catch (const FrameFileError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "loaded";
+  return FrameFileError(ErrorCode::bad_file, "", 0, "", "(loaded)");
+}
+
+TEST(FramesFile, DottedKeyDepthIsRefusedBeforeTheParser) {
+  // 100 000 dotted parts overflowed the stack inside toml++.
+  std::string header = "[frames.A]\n[frames.B]\nparent = \"A\"\n[x";
+  for (int i = 0; i < 100000; ++i) header += ".x";
+  header += "]\n";
+  FrameFileError e = error_of(header);
+  EXPECT_EQ(e.code(), ErrorCode::bad_file);
+  EXPECT_EQ(e.line(), 4u) << e.what();
+  EXPECT_NE(std::string(e.what()).find("nested deeper than 128 levels"), std::string::npos) << e.what();
+  // The same as a dotted key, and as inline tables and arrays, each on its line.
+  std::string key = "[frames.A]\n";
+  for (int i = 0; i < 100000; ++i) key += "x.";
+  e = error_of(key + "x = 1\n");
+  EXPECT_EQ(e.line(), 2u) << e.what();
+  EXPECT_NE(std::string(e.what()).find("nested deeper than 128 levels"), std::string::npos) << e.what();
+  std::string inline_tables = "[frames.A]\n\n[frames.B]\nparent = \"A\"\nw = ";
+  for (int i = 0; i < 100000; ++i) inline_tables += "{a = ";
+  e = error_of(inline_tables);
+  EXPECT_EQ(e.line(), 5u) << e.what();
+  std::string arrays = "[frames.A]\nq = [\n";
+  for (int i = 0; i < 100000; ++i) arrays += "[";
+  e = error_of(arrays);
+  EXPECT_EQ(e.line(), 3u) << e.what();
+  // Dots and brackets inside strings and comments are no nesting: 200 of each load.
+  std::string quoted = "# [[[[ a.b.c.d {{{{\n[frames.\"";
+  for (int i = 0; i < 200; ++i) quoted += "a.[{";
+  quoted += "\"]\n[frames.B]\nparent = '''x.y.z'''\n";
+  e = error_of(quoted);
+  EXPECT_EQ(e.code(), ErrorCode::unknown_frame) << e.what();  // the parser saw the file: parent 'x.y.z' unknown
+  // At the limit the parser reads it (128 levels: two for [frames.A], one for the key, 125
+  // arrays), one more is refused.
+  const auto nested = [](int arrays) {
+    return "[frames.A]\nparent_list = " + std::string(static_cast<std::size_t>(arrays), '[') +
+           std::string(static_cast<std::size_t>(arrays), ']') + "\n";
+  };
+  e = error_of(nested(125));
+  EXPECT_EQ(e.key(), "frames.A.parent_list") << e.what();  // past the limit check: an unknown key
+  e = error_of(nested(126));
+  EXPECT_EQ(e.line(), 2u) << e.what();
+  EXPECT_NE(std::string(e.what()).find("nested deeper than 128 levels"), std::string::npos) << e.what();
+}
+
+std::string chain_file(int n) {
+  std::string text = "[frames.f0]\n";
+  for (int i = 1; i < n; ++i) text += "[frames.f" + std::to_string(i) + "]\nparent = \"f" + std::to_string(i - 1) + "\"\n";
+  return text;
+}
+
+TEST(FramesFile, DeepParentChainLoadsWithoutRecursion) {
+  // 17 000 levels overflowed add_with_parents' recursion after copying the chain at each level.
+  const int n = 30000;
+  const auto g = quatframe::parse_frames(chain_file(n));
+  const auto frames = g.frames();
+  ASSERT_EQ(frames.size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(frames.back().depth, n - 1);
+  EXPECT_EQ(frames.back().name, "f" + std::to_string(n - 1));
+  EXPECT_TRUE(qf_test::same_rotation(g.lookup("f0", "f29999").rotation, Q(), 0));
+  // A long cycle is found and named without listing every frame on it.
+  std::string cycle = chain_file(n);
+  cycle.replace(0, std::string("[frames.f0]\n").size(), "[frames.f0]\nparent = \"f" + std::to_string(n - 1) + "\"\n");
+  const FrameFileError e = error_of(cycle);
+  EXPECT_EQ(e.code(), ErrorCode::cycle) << e.what();
+  EXPECT_LT(std::string(e.what()).size(), 400u) << e.what();
+  EXPECT_NE(std::string(e.what()).find("(30000 frames)"), std::string::npos) << e.what();
+}
+
+TEST(FramesFile, ShuffledSamplesAreSortedAndADuplicateTimeNamesBothLines) {
+  // Samples in any order give the same frame; two samples at one time are an error (they
+  // silently replaced each other).
+  std::vector<int> times(2000);
+  for (int i = 0; i < 2000; ++i) times[i] = i;
+  std::mt19937 rng(26);
+  std::shuffle(times.begin(), times.end(), rng);
+  std::string text = "[frames.world]\n[frames.robot]\nparent = \"world\"\n";
+  for (int t : times) {
+    text += "[[frames.robot.samples]]\ntime = " + std::to_string(t) + "\norigin_in_parent = [" + std::to_string(2 * t) +
+            ", 0, 0]\n";
+  }
+  const auto g = quatframe::parse_frames(text);
+  EXPECT_EQ(g.sample_count("robot"), 2000u);
+  EXPECT_EQ(g.time_range("robot"), std::make_pair(0.0, 1999.0));
+  EXPECT_EQ(g.lookup("world", "robot", 1234.5).translation.x(), 2469.0);
+  // The duplicate: lines 4–6 hold time 3, lines 10–12 time 3 again.
+  const FrameFileError e = error_of(
+      "[frames.world]\n[frames.robot]\nparent = \"world\"\n[[frames.robot.samples]]\ntime = 3\n"
+      "origin_in_parent = [1, 0, 0]\n[[frames.robot.samples]]\ntime = 1\n"
+      "origin_in_parent = [2, 0, 0]\n[[frames.robot.samples]]\ntime = 3.0\norigin_in_parent = [3, 0, 0]\n");
+  EXPECT_EQ(e.code(), ErrorCode::not_increasing) << e.what();
+  EXPECT_EQ(e.line(), 11u) << e.what();
+  EXPECT_EQ(e.key(), "frames.robot.samples[2].time") << e.what();
+  EXPECT_STREQ(e.what(),
+               "big.toml:11: frames.robot.samples[2].time: time 3 is given twice, on lines 5 and 11 (samples[0] and "
+               "samples[2]): each sample needs its own time");
+}
+
+}  // namespace issue26
 
 }  // namespace

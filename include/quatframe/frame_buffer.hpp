@@ -94,9 +94,11 @@ enum class Insert {
 /// moving link (slerp, linear origin) between the two samples that bracket the time; they never
 /// extrapolate.
 ///
-/// Times are integer nanoseconds (as tf2's ros::Time), so that stamps compare exactly at any epoch.
+/// Times are integer nanoseconds (as tf2's ros::Time), so that stamps compare exactly at any epoch;
+/// every stamp from Time::min() to Time::max() is accepted, with no overflow in the arithmetic.
 /// Each moving link keeps the samples within `cache_time` of its newest one (tf2's cache time,
-/// 10 s by default); memory per link is bounded by the window times the rate.
+/// 10 s by default; any positive duration up to Time::max()); memory per link is bounded by the
+/// window times the rate.
 ///
 /// Names: any non-empty string that does not start with '/'. tf2 refuses a leading slash (tf1's
 /// namespace prefix, dropped in tf2); so does this buffer, with Error(bad_frame_name), so that a
@@ -121,6 +123,7 @@ class FrameBuffer {
   struct Latest {};
   static constexpr Latest latest{};
 
+  /// Throws Error(out_of_range) for a cache time ≤ 0 (nothing could be kept).
   explicit FrameBuffer(Time cache_time = std::chrono::seconds(10)) : cache_time_(cache_time) {
     if (cache_time.count() <= 0) {
       ::quatframe::detail::raise(ErrorCode::out_of_range,
@@ -140,7 +143,7 @@ class FrameBuffer {
     if (const auto known_child = ids_.find(child); known_child != ids_.end()) {
       // Too old for the window: refused before anything (a new parent's name included) is added.
       const std::deque<Sample>& s = links_[known_child->second].samples;
-      if (!s.empty() && stamp < s.back().stamp - cache_time_) return Insert::too_old;
+      if (!s.empty() && stamp < oldest_kept(s.back().stamp)) return Insert::too_old;
     }
     const auto [parent_id, child_id] = link_ids(parent, child, Link::Kind::moving);
     Link& link = links_[child_id];
@@ -155,8 +158,8 @@ class FrameBuffer {
     } else {
       s.insert(it, Sample{stamp, parent_id, pose});
     }
-    const Time oldest_kept = s.back().stamp - cache_time_;
-    while (s.size() > 1 && s.front().stamp < oldest_kept) s.pop_front();
+    const Time keep_from = oldest_kept(s.back().stamp);
+    while (s.size() > 1 && s.front().stamp < keep_from) s.pop_front();
     return result;
   }
 
@@ -398,6 +401,17 @@ class FrameBuffer {
     return {t.rotation.normalized(), t.translation};
   }
 
+  /// The oldest stamp a link whose newest sample is at `newest` keeps: newest − cache_time_,
+  /// saturated at Time::min() (cache_time_ > 0 may be up to Time::max(): no signed overflow).
+  [[nodiscard]] Time oldest_kept(Time newest) const noexcept {
+    const std::int64_t n = newest.count(), w = cache_time_.count();
+    return n < std::numeric_limits<std::int64_t>::min() + w ? Time::min() : Time(n - w);
+  }
+  /// to − from in nanoseconds for from ≤ to, exact over the whole range of Time (up to 2⁶⁴ − 1).
+  [[nodiscard]] static std::uint64_t distance(Time from, Time to) noexcept {
+    return static_cast<std::uint64_t>(to.count()) - static_cast<std::uint64_t>(from.count());
+  }
+
   /// Under the exclusive lock: the ids of parent and child, new names added — after refusing,
   /// with nothing added, a child whose link is of the other kind than `kind`.
   std::pair<std::uint32_t, std::uint32_t> link_ids(const std::string& parent, const std::string& child,
@@ -489,7 +503,7 @@ class FrameBuffer {
       e.pose = &a.pose;
       return Step::ok;
     }
-    const double s01 = static_cast<double>((*t - a.stamp).count()) / static_cast<double>((b.stamp - a.stamp).count());
+    const double s01 = static_cast<double>(distance(a.stamp, *t)) / static_cast<double>(distance(a.stamp, b.stamp));
     e.interpolated = {slerp(a.pose.rotation, b.pose.rotation, s01),
                       a.pose.translation + s01 * (b.pose.translation - a.pose.translation)};
     e.pose = &e.interpolated;

@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "interpolation.hpp"
@@ -97,9 +100,11 @@ class BasicFrameGraph {
     order_.push_back(name);
   }
 
-  /// Records the pose of moving frame `name` in its parent at `time` (seconds; any order,
-  /// an equal time replaces). Throws Error(unknown_frame), Error(needs_time) for a static frame,
-  /// Error(non_finite), and the rotation's check.
+  /// Records the pose of moving frame `name` in its parent at `time` (seconds; any order: in
+  /// increasing order each insert is O(1), an older one is inserted in place). Throws
+  /// Error(unknown_frame), Error(needs_time) for a static frame, Error(non_finite), the rotation's
+  /// check, and Error(not_increasing) for a time the frame already has a sample at (the first
+  /// stays: two poses at one time are a mistake in the data, never silently one of them).
   void add_sample(const std::string& name, const T& time, const Transform& parent_from_frame,
                   const T& tol = default_tolerance<T>()) {
     Node& n = node(name);
@@ -107,11 +112,16 @@ class BasicFrameGraph {
       ::quatframe::detail::raise(ErrorCode::needs_time, "frame '" + name + "' is static: it takes no samples");
     detail::require_finite("sample time", time);
     const Transform t = checked(parent_from_frame, tol);
-    auto it = std::lower_bound(n.samples.begin(), n.samples.end(), time,
-                               [](const Sample& s, const T& value) { return s.time < value; });
-    if (it != n.samples.end() && it->time == time) {
-      it->pose = t;
+    if (n.samples.empty() || n.samples.back().time < time) {
+      n.samples.push_back(Sample{time, t});  // the usual case, and the frames file's: in order
     } else {
+      auto it = std::lower_bound(n.samples.begin(), n.samples.end(), time,
+                                 [](const Sample& s, const T& value) { return s.time < value; });
+      if (it != n.samples.end() && it->time == time) {
+        ::quatframe::detail::raise(ErrorCode::not_increasing, "moving frame '" + name +
+                                                                  "' already has a sample at time " +
+                                                                  detail::str(time) + ": each sample needs its own time");
+      }
       n.samples.insert(it, Sample{time, t});
     }
     if (n.window > T(0) && detail::is_finite(n.window)) {
@@ -156,10 +166,41 @@ class BasicFrameGraph {
   }
 
   /// Every frame, each tree depth first from its root, children in the order they were added.
+  /// O(n log n) time and O(n) memory for n frames, at any depth (no recursion).
   [[nodiscard]] std::vector<FrameInfo> frames() const {
+    // The children of each frame (indices into order_), built once; then a depth-first walk with
+    // an explicit stack of (frame, next child to visit).
+    std::unordered_map<std::string, std::size_t> index;
+    index.reserve(order_.size());
+    for (std::size_t i = 0; i < order_.size(); ++i) index.emplace(order_[i], i);
+    std::vector<std::vector<std::size_t>> children(order_.size());
+    std::vector<std::size_t> roots;
+    for (std::size_t i = 0; i < order_.size(); ++i) {
+      const std::string& parent = node(order_[i]).parent;
+      if (parent.empty()) {
+        roots.push_back(i);
+      } else {
+        children[index.at(parent)].push_back(i);
+      }
+    }
     std::vector<FrameInfo> out;
-    for (const std::string& name : order_) {
-      if (node(name).parent.empty()) list_subtree(name, out);
+    out.reserve(order_.size());
+    std::vector<std::pair<std::size_t, std::size_t>> stack;
+    const auto visit = [&](std::size_t i) {
+      const Node& n = node(order_[i]);
+      out.push_back({order_[i], n.parent, n.moving, n.depth});
+      stack.emplace_back(i, 0);
+    };
+    for (const std::size_t root : roots) {
+      visit(root);
+      while (!stack.empty()) {
+        auto& [frame, next] = stack.back();
+        if (next == children[frame].size()) {
+          stack.pop_back();
+          continue;
+        }
+        visit(children[frame][next++]);  // may reallocate the stack: frame and next are not used after
+      }
     }
     return out;
   }
@@ -272,14 +313,6 @@ class BasicFrameGraph {
     return out + (order_.size() > 12 ? " …)" : ")");
   }
 
-  void list_subtree(const std::string& name, std::vector<FrameInfo>& out) const {
-    const Node& n = node(name);
-    out.push_back({name, n.parent, n.moving, n.depth});
-    for (const std::string& child : order_) {
-      if (node(child).parent == name) list_subtree(child, out);
-    }
-  }
-
   /// parent_from_frame of one edge, at a time if it moves.
   [[nodiscard]] Transform edge(const std::string& name, const Node& n, const T* time,
                                Extrapolation extrapolation) const {
@@ -306,9 +339,33 @@ class BasicFrameGraph {
     if (hi == n.samples.end()) --hi;
     const Sample& a = *(hi - 1);
     const Sample& b = *hi;
-    const T s = (t - a.time) / (b.time - a.time);
-    return {slerp(a.pose.rotation, b.pose.rotation, s),
-            a.pose.translation + s * (b.pose.translation - a.pose.translation)};
+    // s = (t − a) / (b − a) in halves when a difference overflows (samples at ∓1e308); the origin
+    // as (1 − s)·a + s·b, which cannot overflow for s in [0, 1]; the rotation renormalised, since
+    // far extrapolation (s ~ 1e23 for samples 5e-324 s apart) leaves slerp's weights inconsistent.
+    T num = t - a.time, den = b.time - a.time;
+    if (!detail::is_finite(num) || !detail::is_finite(den)) {
+      num = t / T(2) - a.time / T(2);
+      den = b.time / T(2) - a.time / T(2);
+    }
+    const T s = num / den;
+    const auto too_far = [&] {
+      ::quatframe::detail::raise(ErrorCode::out_of_range,
+                                 "time " + detail::str(t) + " is too far outside the data of frame '" + name + "' (" +
+                                     detail::str(a.time) + " and " + detail::str(b.time) +
+                                     "): the extrapolated pose overflows");
+    };
+    if (!detail::is_finite(s)) too_far();
+    const Transform raw{slerp(a.pose.rotation, b.pose.rotation, s),
+                        (T(1) - s) * a.pose.translation + s * b.pose.translation};
+    if (!all_finite(raw) || !(raw.rotation.squared_norm() > T(0))) too_far();
+    return {raw.rotation.normalized(), raw.translation};
+  }
+
+  [[nodiscard]] static bool all_finite(const Transform& x) {
+    return detail::is_finite(x.rotation.w()) && detail::is_finite(x.rotation.x()) &&
+           detail::is_finite(x.rotation.y()) && detail::is_finite(x.rotation.z()) &&
+           detail::is_finite(x.translation.x()) && detail::is_finite(x.translation.y()) &&
+           detail::is_finite(x.translation.z());
   }
 
   /// ancestor_from_frame along the chain from `name` up to (not including) `ancestor`.
@@ -329,7 +386,14 @@ class BasicFrameGraph {
     const std::string a = common_ancestor(target, source);
     const Transform lca_from_source = up_to(source, a, time, ex);
     const Transform lca_from_target = up_to(target, a, time, ex);
-    return lca_from_target.inverse() * lca_from_source;
+    const Transform out = lca_from_target.inverse() * lca_from_source;
+    if (!all_finite(out)) {
+      // Origins near the largest double add up past it: an error, not an infinite origin.
+      ::quatframe::detail::raise(ErrorCode::non_finite, "the origin of frame '" + source + "' in frame '" + target +
+                                                            "' overflows (the origins on the way add up past " +
+                                                            detail::str((std::numeric_limits<double>::max)()) + ")");
+    }
+    return out;
   }
 
   /// The lowest common ancestor: walk the deeper one up until the two meet. Throws

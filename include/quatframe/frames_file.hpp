@@ -30,6 +30,8 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -58,7 +60,162 @@ class FrameFileError : public Error {
   std::string key_;
 };
 
+/// How deeply a frames file may nest, checked on the raw text before toml++ (which recurses on
+/// nesting) sees it: the parts of a table header (`[frames.B]`: 2) plus, at any point of a line,
+/// the parts of its dotted key and the arrays and inline tables open around it. A frames file
+/// needs 6 (`[[frames.X.samples]]`, `matrix = [[…]]`); deeper is refused with FrameFileError
+/// (bad_file) naming the line. Strings and comments are not counted.
+inline constexpr int frames_file_max_nesting = 128;
+
 namespace detail {
+
+/// Throws FrameFileError(bad_file) at the first line of `text` that nests deeper than `limit`
+/// (see frames_file_max_nesting). One pass, no recursion, O(size) time and O(limit) memory. A
+/// model of TOML's structure only: what it cannot follow is left to toml++ to report.
+inline void check_frames_file_nesting(std::string_view text, const std::string& file,
+                                      int limit = frames_file_max_nesting) {
+  enum class Mode { line_start, header, after_header, key, value };
+  struct Open {
+    char kind;  // '[' array or '{' inline table
+    int inner;  // the depth of what is directly inside it
+    int outer;  // the depth before it opened
+  };
+  std::vector<Open> open;
+  std::size_t line = 1;
+  Mode mode = Mode::line_start;
+  int table_depth = 0;  // the parts of the last table header
+  int depth = 0;        // the depth at the cursor
+  int parts = 0;        // the parts of the key (or header) being read
+  bool in_part = false;
+  const auto refuse = [&] {
+    throw FrameFileError(ErrorCode::bad_file, file, line, "",
+                         "nested deeper than " + std::to_string(limit) +
+                             " levels (table header parts, dotted key parts, arrays and inline tables together; a "
+                             "frames file needs 6): refused before parsing");
+  };
+  const auto deeper = [&](int d) {
+    if (d > limit) refuse();
+  };
+  const std::size_t n = text.size();
+  // Skips the string starting at i (a quote), counting its newlines; returns the index after it.
+  const auto skip_string = [&](std::size_t i) {
+    const char q = text[i];
+    const bool basic = q == '"';
+    if (i + 2 < n && text[i + 1] == q && text[i + 2] == q) {  // multi-line: up to the closing triple
+      std::size_t j = i + 3;
+      while (j < n) {
+        if (basic && text[j] == '\\') {
+          if (j + 1 < n && text[j + 1] == '\n') ++line;
+          j += 2;
+          continue;
+        }
+        if (text[j] == '\n') ++line;
+        if (text[j] == q && j + 2 < n && text[j + 1] == q && text[j + 2] == q) {
+          j += 3;
+          for (int extra = 0; extra < 2 && j < n && text[j] == q; ++extra) ++j;  // """a"""" ends in a quote
+          return j;
+        }
+        ++j;
+      }
+      return n;
+    }
+    std::size_t j = i + 1;
+    while (j < n && text[j] != q && text[j] != '\n') j += basic && text[j] == '\\' && j + 1 < n && text[j + 1] != '\n' ? 2 : 1;
+    return j < n && text[j] == q ? j + 1 : j;
+  };
+  const auto start_key = [&] {
+    mode = Mode::key;
+    parts = 1;
+    in_part = false;
+  };
+  for (std::size_t i = 0; i < n;) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      ++i;
+      if (open.empty() || mode == Mode::header || mode == Mode::after_header) {
+        mode = Mode::line_start;
+        open.clear();
+      }
+      continue;
+    }
+    if (c == '#') {  // a comment, up to the newline
+      while (i < n && text[i] != '\n') ++i;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r') {
+      ++i;
+      continue;
+    }
+    switch (mode) {
+      case Mode::line_start:
+        if (c == '[') {
+          mode = Mode::header;
+          parts = 1;
+          ++i;
+          if (i < n && text[i] == '[') ++i;
+          continue;
+        }
+        depth = table_depth;
+        start_key();
+        continue;  // the same character, as part of the key
+      case Mode::header:
+        if (c == '.') {
+          deeper(++parts);
+        } else if (c == ']') {
+          table_depth = parts;
+          mode = Mode::after_header;
+        } else if (c == '"' || c == '\'') {
+          i = skip_string(i);
+          continue;
+        }
+        ++i;
+        continue;
+      case Mode::after_header:
+        ++i;
+        continue;
+      case Mode::key:
+        if (c == '"' || c == '\'') {
+          deeper(depth + parts);
+          i = skip_string(i);
+          continue;
+        }
+        if (c == '.') {
+          ++parts;
+        } else if (c == '=') {
+          depth += parts;
+          deeper(depth);
+          mode = Mode::value;
+        } else if (c == '}' && !open.empty()) {  // {} or a trailing comma
+          depth = open.back().outer;
+          open.pop_back();
+          mode = Mode::value;
+        } else {
+          deeper(depth + parts);
+        }
+        ++i;
+        continue;
+      case Mode::value:
+        if (c == '"' || c == '\'') {
+          i = skip_string(i);
+          continue;
+        }
+        if (c == '[' || c == '{') {
+          open.push_back({c, depth + 1, depth});
+          deeper(++depth);
+          if (c == '{') start_key();
+        } else if ((c == ']' || c == '}') && !open.empty()) {
+          depth = open.back().outer;
+          open.pop_back();
+        } else if (c == ',' && !open.empty()) {
+          depth = open.back().inner;
+          if (open.back().kind == '{') start_key();
+        }
+        ++i;
+        continue;
+    }
+  }
+}
 
 template <typename T>
 class FramesFileReader {
@@ -66,6 +223,7 @@ class FramesFileReader {
   explicit FramesFileReader(std::string file) : file_(std::move(file)) {}
 
   BasicFrameGraph<T> read(std::string_view text) {
+    check_frames_file_nesting(text, file_);  // toml++ recurses on nesting: bounded first
     toml::table root;
     try {
       root = toml::parse(text, file_);
@@ -90,19 +248,42 @@ class FramesFileReader {
     if (frames == nullptr) {
       throw FrameFileError(ErrorCode::bad_file, file_, 1, "frames", "no [frames.NAME] tables in the file");
     }
-    std::map<std::string, const toml::table*> defs;
+    Definitions defs;
     std::vector<std::string> names;
     for (const auto& [key, node] : *frames) {
       const std::string name(key.str());
       const toml::table* t = node.as_table();
       if (t == nullptr) fail(node, "frames." + name, "must be a table ([frames." + name + "])");
-      defs[name] = t;
+      defs.emplace(name, t);
       names.push_back(name);
     }
-    // Add parents before children; a parent that never resolves is unknown or part of a cycle.
+    // Parents before children, by a loop (no recursion: a chain may be as long as the file): from
+    // each frame not yet added, walk up to an added frame or a root, then add the walk top down.
+    // A parent met again on the same walk is a cycle. O(n) for n frames, at any depth.
     BasicFrameGraph<T> graph;
-    std::set<std::string> added;
-    for (const std::string& name : names) add_with_parents(name, defs, graph, added, {});
+    constexpr std::size_t kAdded = static_cast<std::size_t>(-1);
+    std::unordered_map<std::string, std::size_t> seen;  // kAdded, or the index on the current walk
+    seen.reserve(names.size());
+    std::vector<std::string> walk;
+    for (const std::string& name : names) {
+      if (seen.count(name) != 0) continue;
+      walk.clear();
+      std::string cur = name;
+      for (;;) {
+        seen[cur] = walk.size();
+        walk.push_back(cur);
+        const std::optional<std::string> parent = parent_of(cur, *defs.at(cur), defs);
+        if (!parent) break;
+        const auto it = seen.find(*parent);
+        if (it != seen.end() && it->second == kAdded) break;
+        if (it != seen.end()) cycle(walk, it->second, *defs.at(*parent));
+        cur = *parent;
+      }
+      for (std::size_t i = walk.size(); i-- > 0;) {
+        add_frame(walk[i], *defs.at(walk[i]), graph);
+        seen[walk[i]] = kAdded;
+      }
+    }
     return graph;
   }
 
@@ -114,26 +295,50 @@ class FramesFileReader {
     throw FrameFileError(code, file_, node.source().begin.line, key, problem);
   }
 
-  void add_with_parents(const std::string& name, const std::map<std::string, const toml::table*>& defs,
-                        BasicFrameGraph<T>& graph, std::set<std::string>& added, std::vector<std::string> chain) {
-    if (added.count(name) != 0) return;
-    const toml::table& t = *defs.at(name);
-    const std::string key = "frames." + name;
-    if (std::find(chain.begin(), chain.end(), name) != chain.end()) {
-      std::string loop;
-      for (auto it = std::find(chain.begin(), chain.end(), name); it != chain.end(); ++it) loop += *it + " -> ";
-      fail(t, key + ".parent", "cycle: " + loop + name, ErrorCode::cycle);
-    }
-    chain.push_back(name);
-    std::optional<std::string> parent;
-    if (const auto* p = t.get("parent")) {
-      if (!p->is_string()) fail(*p, key + ".parent", "must be a string (the parent frame's name)");
-      parent = p->value<std::string>();
-      if (defs.count(*parent) == 0) {
-        fail(*p, key + ".parent", "unknown frame '" + *parent + "'", ErrorCode::unknown_frame);
+  using Definitions = std::unordered_map<std::string, const toml::table*>;
+
+  /// The parent a frame's table names, checked: a string naming a frame of the file.
+  std::optional<std::string> parent_of(const std::string& name, const toml::table& t, const Definitions& defs) const {
+    const toml::node* p = t.get("parent");
+    if (p == nullptr) return std::nullopt;
+    const std::string key = "frames." + name + ".parent";
+    if (!p->is_string()) fail(*p, key, "must be a string (the parent frame's name)");
+    std::string parent = *p->value<std::string>();
+    if (defs.count(parent) == 0) fail(*p, key, "unknown frame '" + parent + "'", ErrorCode::unknown_frame);
+    return parent;
+  }
+
+  /// The cycle walk[from] -> … -> walk.back() -> walk[from], at the table of walk[from]; a long
+  /// one names its first and last frames and its length.
+  [[noreturn]] void cycle(const std::vector<std::string>& walk, std::size_t from, const toml::table& at) const {
+    const std::size_t count = walk.size() - from;
+    std::string loop;
+    for (std::size_t i = from; i < walk.size(); ++i) {
+      if (count > 8 && i == from + 3) {
+        loop += "… -> ";
+        i = walk.size() - 4;
+        continue;
       }
-      add_with_parents(*parent, defs, graph, added, chain);
+      loop += walk[i] + " -> ";
     }
+    loop += walk[from];
+    if (count > 8) loop += " (" + std::to_string(count) + " frames)";
+    fail(at, "frames." + walk[from] + ".parent", "cycle: " + loop, ErrorCode::cycle);
+  }
+
+  /// A sample read from the file, before the samples are sorted by time.
+  struct PendingSample {
+    T time;
+    RigidTransform<T> pose;
+    std::size_t index;           // in the file: samples[index]
+    const toml::node* time_node;  // for its line
+  };
+
+  /// Adds one frame whose parent (if any) is in the graph already.
+  void add_frame(const std::string& name, const toml::table& t, BasicFrameGraph<T>& graph) const {
+    const std::string key = "frames." + name;
+    const toml::node* p = t.get("parent");
+    const std::optional<std::string> parent = p != nullptr ? p->value<std::string>() : std::nullopt;
     try {
       if (!parent) {
         check_keys(t, key, {"parent"});
@@ -148,6 +353,11 @@ class FramesFileReader {
         if (samples == nullptr || samples->empty()) {
           fail(t, key + ".samples", "a moving frame needs [[" + key + ".samples]] tables");
         }
+        // Read them all, sort once by time (stable: equal times keep the file's order, so that
+        // the error names the two in the order written), refuse a repeated time, and add them in
+        // increasing order, each O(1): O(n log n) for n samples in any order.
+        std::vector<PendingSample> pending;
+        pending.reserve(samples->size());
         for (std::size_t i = 0; i < samples->size(); ++i) {
           const std::string skey = key + ".samples[" + std::to_string(i) + "]";
           const toml::table* st = (*samples)[i].as_table();
@@ -155,13 +365,29 @@ class FramesFileReader {
           check_keys(*st, skey, {"time"}, true);
           const toml::node* time = st->get("time");
           if (time == nullptr) fail(*st, skey + ".time", "missing");
-          const RigidTransform<T> pose = read_pose(*st, skey);
+          const T at = number(*time, skey + ".time");
+          pending.push_back({at, read_pose(*st, skey), i, time});
+        }
+        std::stable_sort(pending.begin(), pending.end(),
+                         [](const PendingSample& a, const PendingSample& b) { return a.time < b.time; });
+        for (std::size_t k = 1; k < pending.size(); ++k) {
+          const PendingSample& first = pending[k - 1];
+          const PendingSample& again = pending[k];
+          if (again.time == first.time) {
+            fail(*again.time_node, key + ".samples[" + std::to_string(again.index) + "].time",
+                 "time " + ::quatframe::detail::str(again.time) + " is given twice, on lines " +
+                     std::to_string(first.time_node->source().begin.line) + " and " +
+                     std::to_string(again.time_node->source().begin.line) + " (samples[" +
+                     std::to_string(first.index) + "] and samples[" + std::to_string(again.index) +
+                     "]): each sample needs its own time",
+                 ErrorCode::not_increasing);
+          }
+        }
+        for (const PendingSample& sample : pending) {
           try {
-            graph.add_sample(name, number(*time, skey + ".time"), pose);
-          } catch (const FrameFileError&) {
-            throw;
+            graph.add_sample(name, sample.time, sample.pose);
           } catch (const Error& e) {
-            fail(*st, skey, e.what(), e.code());
+            fail(*sample.time_node, key + ".samples[" + std::to_string(sample.index) + "]", e.what(), e.code());
           }
         }
       } else {
@@ -173,7 +399,6 @@ class FramesFileReader {
     } catch (const Error& e) {
       fail(t, key, e.what(), e.code());
     }
-    added.insert(name);
   }
 
   /// Rejects keys other than `allowed` (and the pose keys when `pose`).
