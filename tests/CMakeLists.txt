@@ -27,7 +27,9 @@ add_executable(quatframe_tests
   symmetry_test.cpp
   time_series_test.cpp
   align_exact_test.cpp
-  atan2_test.cpp)
+  atan2_test.cpp
+  try_forms_test.cpp
+  hostile_numbers_test.cpp)
 find_path(QUATFRAME_CERES_JET_DIR ceres/jet.h)
 if(QUATFRAME_CERES_JET_DIR)
   target_sources(quatframe_tests PRIVATE jet_test.cpp)  # ceres Jet, header only

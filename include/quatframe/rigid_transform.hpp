@@ -2,6 +2,9 @@
 // currency and the group SE(3) of se3.hpp; FrameTransform (transform.hpp) is its typed form.
 #pragma once
 
+#include <optional>
+#include <type_traits>
+
 #include <Eigen/Core>
 
 #include "matrix.hpp"
@@ -50,19 +53,40 @@ template <typename T>
   return {renormalized(C_from_B.rotation * B_from_A.rotation), C_from_B.apply_to_point(B_from_A.translation)};
 }
 
-/// Validates a homogeneous 4×4 matrix and returns its transform: the last row must be exactly
-/// (0, 0, 0, 1) (Error(not_orthonormal) otherwise — it is no rigid motion), the rotation block
-/// passes check_rotation_matrix, the translation is finite.
+/// Why the homogeneous 4×4 matrix h is not a rigid motion, or nothing when it is — the one rule
+/// that rigid_transform_from_matrix and FrameTransform::try_from_matrix both apply, in this order:
+/// a NaN or an infinity in any entry (non_finite); a last row that is not exactly (0, 0, 0, 1)
+/// (not_orthonormal: no rigid motion); the rotation block's rotation_matrix_problem
+/// (not_orthonormal, reflection).
+template <typename T>
+[[nodiscard]] std::optional<ErrorCode> rigid_transform_matrix_problem(
+    const Eigen::Matrix<T, 4, 4>& h, const T& tol = default_tolerance<T>()) noexcept(std::is_floating_point_v<T>) {
+  if (!detail::all_finite(h)) return ErrorCode::non_finite;
+  if (!(h(3, 0) == T(0) && h(3, 1) == T(0) && h(3, 2) == T(0) && h(3, 3) == T(1))) return ErrorCode::not_orthonormal;
+  return rotation_matrix_problem(Matrix3<T>(h.template topLeftCorner<3, 3>()), tol);
+}
+
+/// Validates a homogeneous 4×4 matrix (rigid_transform_matrix_problem) and returns its transform:
+/// Error(non_finite) for a NaN or an infinity anywhere, Error(not_orthonormal) for a last row that
+/// is not (0, 0, 0, 1), then what check_rotation_matrix throws for the rotation block.
 template <typename T>
 [[nodiscard]] RigidTransform<T> rigid_transform_from_matrix(const Eigen::Matrix<T, 4, 4>& h,
                                                             const T& tol = default_tolerance<T>()) {
-  if (!(h(3, 0) == T(0) && h(3, 1) == T(0) && h(3, 2) == T(0) && h(3, 3) == T(1))) {
-    ::quatframe::detail::raise(ErrorCode::not_orthonormal, "homogeneous matrix's last row is not (0, 0, 0, 1)");
-  }
   const Matrix3<T> r = h.template topLeftCorner<3, 3>();
   const Vector3<T> t = h.template topRightCorner<3, 1>();
-  detail::require_finite("translation", t.x(), t.y(), t.z());
-  return {quaternion_from_matrix(r, tol), t};
+  if (const std::optional<ErrorCode> problem = rigid_transform_matrix_problem(h, tol)) {
+    if (*problem == ErrorCode::non_finite && detail::all_finite(r)) {
+      detail::require_finite("translation", t.x(), t.y(), t.z());
+      ::quatframe::detail::raise(ErrorCode::non_finite, "homogeneous matrix's last row contains NaN or infinity");
+    }
+    if (*problem == ErrorCode::not_orthonormal && detail::all_finite(h) &&
+        !(h(3, 0) == T(0) && h(3, 1) == T(0) && h(3, 2) == T(0) && h(3, 3) == T(1))) {
+      ::quatframe::detail::raise(ErrorCode::not_orthonormal, "homogeneous matrix's last row is not (0, 0, 0, 1)");
+    }
+    check_rotation_matrix(r, tol);  // the rotation block's problem, with its message
+    ::quatframe::detail::raise(*problem, "homogeneous matrix is not a rigid motion");  // not reached
+  }
+  return {detail::quaternion_from_valid_matrix(r), t};
 }
 
 }  // namespace quatframe

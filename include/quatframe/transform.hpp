@@ -74,15 +74,14 @@ class FrameTransform {
                                                   const T& tol = default_tolerance<T>()) {
     return FrameTransform(rigid_transform_from_matrix(h, tol));
   }
-  /// The same, or the ErrorCode from_matrix would throw (not_orthonormal for a last row that is
-  /// not 0 0 0 1, non_finite, or the rotation block's problem).
+  /// The same, or the ErrorCode from_matrix would throw: rigid_transform_matrix_problem, the
+  /// rule both apply (non_finite anywhere, then not_orthonormal for a last row that is not
+  /// 0 0 0 1, then the rotation block's problem).
   [[nodiscard]] static Result<FrameTransform> try_from_matrix(
       const Eigen::Matrix<T, 4, 4>& h, const T& tol = default_tolerance<T>()) noexcept(std::is_floating_point_v<T>) {
-    if (!(h(3, 0) == T(0) && h(3, 1) == T(0) && h(3, 2) == T(0) && h(3, 3) == T(1))) return ErrorCode::not_orthonormal;
+    if (const auto problem = rigid_transform_matrix_problem(h, tol)) return *problem;
     const Matrix3<T> r = h.template topLeftCorner<3, 3>();
     const Vector3<T> t = h.template topRightCorner<3, 1>();
-    if (const auto problem = rotation_matrix_problem(r, tol)) return *problem;
-    if (!detail::all_finite(t)) return ErrorCode::non_finite;
     return FrameTransform(RigidTransform<T>{detail::quaternion_from_valid_matrix(r), t});
   }
   /// From an untyped transform whose frames the caller vouches for.
