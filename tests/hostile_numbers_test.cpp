@@ -147,6 +147,21 @@ TEST(HostileNumbersDouble, PowerOfAnyFiniteExponentIsUnit) {
   }
 }
 
+TEST(HostileNumbersDouble, TangentExpAndLogOfHugeValues) {
+  // Before: so3::exp of a 1e200 rotation vector was NaN (‖φ‖² overflowed), and so3::log of the
+  // non-unit (1e200, 1e200, 0, 0) was NaN instead of the log of its direction.
+  for (const double a : {1e160, 1e200, 1e300}) {
+    const Quaternion<double> e = quatframe::so3::exp(Eigen::Vector3d(a, 0, 0));
+    EXPECT_LE(std::abs(e.norm() - 1), 4e-16) << a;
+    // The angle a is exact in double: cos(a/2) and sin(a/2) in long double are the reference.
+    EXPECT_NEAR(e.w(), static_cast<double>(std::cos(static_cast<long double>(a) / 2)), 1e-15) << a;
+    EXPECT_NEAR(e.x(), static_cast<double>(-std::sin(static_cast<long double>(a) / 2)), 1e-15) << a;
+  }
+  const Eigen::Vector3d l = quatframe::so3::log(Quaternion<double>(1e200, 1e200, 0, 0));
+  EXPECT_NEAR(l.x(), -3.14159265358979323846 / 2, 4e-16);  // −(π/2)·x̂, the log of (1, 1, 0, 0)/√2
+  EXPECT_EQ(l.y(), 0.0);
+}
+
 #ifdef QF_HAVE_JET
 TEST(HostileNumbersDouble, JetNormalisesHugeValuesWithTheirDerivatives) {
   // d/dw of w/‖q‖ at q = (v, 0, 0, v) is (1 − w²/‖q‖²)/‖q‖ = 1/(2√2 v): the scaled path keeps it.

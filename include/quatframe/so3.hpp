@@ -31,6 +31,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "detail/scalar.hpp"
 #include "matrix.hpp"
@@ -217,7 +218,10 @@ template <typename T>
     const T s_over_t = (T(1) - y / T(6) * (T(1) - y / T(20) * (T(1) - y / T(42)))) / T(2);  // sin(θ/2)/θ
     return Quaternion<T>(c, (-s_over_t) * phi);
   }
-  const T t = sqrt(x);
+  // ‖φ‖ plainly, unless ‖φ‖² overflowed (‖φ‖ beyond 1e154: a wound but valid angle, not NaN).
+  const T t = x <= quatframe::detail::constant<T>((std::numeric_limits<quatframe::detail::base_real_t<T>>::max)())
+                  ? T(sqrt(x))
+                  : T(quatframe::detail::safe_norm(phi));
   return Quaternion<T>(cos(t / T(2)), (-sin(t / T(2)) / t) * phi);
 }
 
@@ -239,7 +243,10 @@ template <typename T>
     const T atan_ratio = detail::atan_over_t(t2);
     return (T(-2) * atan_ratio / w) * v;
   }
-  const T s = sqrt(s2);
+  // ‖v‖ plainly, unless ‖v‖² overflowed (a non-unit q of 1e200: the result is still that of q/‖q‖).
+  const T s = s2 <= quatframe::detail::constant<T>((std::numeric_limits<quatframe::detail::base_real_t<T>>::max)())
+                  ? T(sqrt(s2))
+                  : T(quatframe::detail::safe_norm(v));
   return (T(-2) * atan2(s, w) / s) * v;
 }
 
