@@ -21,7 +21,7 @@ intrinsic, in lower case extrinsic. Where quatframe differs on purpose (docs/pyt
 from __future__ import annotations
 
 import numbers
-from typing import Any, Optional, Sequence, Tuple, Union
+from typing import Any, Iterable, Optional, Tuple, Union
 
 import numpy as np
 
@@ -60,7 +60,9 @@ def _identity(cls: Any, num: Optional[int] = None) -> Rotation:
     return Rotation._from_xyzw(q, False)
 
 
-def _concatenate(cls: Any, rotations: Sequence[Rotation]) -> Rotation:
+def _concatenate(cls: Any, rotations: Iterable[Rotation]) -> Rotation:
+    # Any iterable, read once: a generator is consumed here, not by the check below.
+    rotations = list(rotations)
     if not all(isinstance(r, Rotation) for r in rotations):
         raise TypeError("input must contain Rotation objects only")
     quats = [np.atleast_2d(r.as_quat()) for r in rotations]

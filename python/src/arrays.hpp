@@ -6,9 +6,11 @@
 #include <pybind11/pybind11.h>
 
 #include <cstddef>
+#include <cstring>
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace quatframe::python {
@@ -35,6 +37,25 @@ class GilRelease {
   std::optional<py::gil_scoped_release> release_;
 };
 
+/// `a` itself when its memory can be reached through nothing else (a conversion numpy made for
+/// this call: no other reference, owning its data, no base), else a copy of it (one memcpy, with
+/// the GIL released for a large one). What a binding checks and then computes from, with the GIL
+/// released, must be such private memory: the caller's own buffer may be written by another thread
+/// meanwhile, between the check and the use, and a checked invariant (finite, unit) would not hold.
+template <typename T>
+CArray<T> private_copy(CArray<T> a) {
+  if (a.ref_count() == 1 && a.owndata() && a.base().is_none()) return a;
+  CArray<T> copy(std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()));
+  const auto n = static_cast<std::size_t>(a.size());
+  const GilRelease release(n / 64);  // a memcpy is cheap per element: release it only when large
+  if (n > 0) std::memcpy(copy.mutable_data(), a.data(), n * sizeof(T));
+  return copy;
+}
+
+/// Whether a binding keeps the caller's memory (read only, for results the caller owns) or makes
+/// it private (checked, or turned into a rotation whose invariant must hold): see private_copy.
+enum class Memory { caller, own };
+
 /// A new C-contiguous array of T with the given shape, for a kernel to write into.
 template <typename T>
 CArray<T> empty_array(const std::vector<py::ssize_t>& shape) {
@@ -49,9 +70,10 @@ struct MatrixStack {
 };
 
 /// The matrices of `obj`, or ValueError with scipy's wording for another shape.
-inline MatrixStack matrix_stack(const py::object& obj) {
+inline MatrixStack matrix_stack(const py::object& obj, Memory memory) {
   MatrixStack m{CArray<double>::ensure(obj)};
   if (!m.array) throw py::value_error("Expected `matrix` to be an array of numbers.");
+  if (memory == Memory::own) m.array = private_copy(std::move(m.array));
   const CArray<double>& a = m.array;
   if (a.ndim() == 2 && a.shape(0) == 3 && a.shape(1) == 3) {
     m.single = true;
@@ -93,6 +115,83 @@ void require_finite_rows(const T* data, std::size_t rows, std::size_t width, con
       }
     }
   }
+}
+
+/// Raises ValueError unless the `count` rows of 3 results at `out` (result rows first, first + 1,
+/// …) are all finite. A binding that reads the caller's memory with the GIL released checks what
+/// comes out rather than what went in, which another thread may write between a check and the use:
+/// a NaN or an infinity in an input row makes its result non-finite, so this is the same check, and
+/// it also refuses a result that overflows. `input_row(i)` gives (its number, its values) of the
+/// input row of result row i, for the message (naming the row and value, as require_finite_rows).
+template <typename T, typename InputRow>
+void require_finite_results(const T* out, std::size_t count, std::size_t first, const char* what,
+                            InputRow&& input_row) {
+  if (all_finite(out, 3 * count)) return;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (all_finite(out + 3 * i, 3)) continue;
+    const auto [row, values] = input_row(first + i);
+    require_finite_rows(values, 1, 3, what, row);
+    throw py::value_error(std::string("The result for ") + what + " row " + std::to_string(row) +
+                          " overflows: a component is beyond the largest floating-point number.");
+  }
+}
+
+/// One input of a row-by-row operation, for pair_rows: `n` rows, each one `noun` (plural
+/// `nouns`), from an array of shape `shape` ("" for an object that has no array, a Rotation).
+/// `rotations` marks a stack of rotations: an empty one does not pair with a single row.
+struct Operand {
+  std::size_t n = 0;
+  const char* noun = "";
+  const char* nouns = "";
+  bool rotations = false;
+  std::string shape;
+
+  [[nodiscard]] std::string text() const {
+    std::string t = std::to_string(n) + " " + (n == 1 ? noun : nouns);
+    if (!shape.empty()) t += " (shape " + shape + ")";
+    return t;
+  }
+};
+
+inline Operand rotations_of(std::size_t n, std::string shape = "") {
+  return {n, "rotation", "rotations", true, std::move(shape)};
+}
+inline Operand vectors_of(std::size_t n, std::string shape, const char* noun = "vector", const char* nouns = "vectors") {
+  return {n, noun, nouns, false, std::move(shape)};
+}
+
+/// How the rows of two inputs pair up in a result of `n` rows: result row i takes row first(i) of
+/// the first input and row second(i) of the second.
+struct Pairing {
+  std::size_t n = 0;
+  bool first_repeats = false;   // the first input has one row, used for every result row
+  bool second_repeats = false;  // the same for the second
+  [[nodiscard]] std::size_t first(std::size_t i) const { return first_repeats ? 0 : i; }
+  [[nodiscard]] std::size_t second(std::size_t i) const { return second_repeats ? 0 : i; }
+};
+
+/// The one rule for pairing the rows of two inputs (both APIs, every binary operation), scipy's:
+/// equal counts pair row by row (zero with zero gives zero rows); one row pairs with each of the
+/// other input's rows — a rotation applied to no vectors gives no vectors, scipy's (0, 3) — except
+/// against an empty stack of rotations, which scipy 1.10 refuses. Anything else is a ValueError
+/// naming the operation and both inputs, before any row is read.
+inline Pairing pair_rows(const char* operation, const Operand& a, const Operand& b) {
+  if (a.n == b.n) return {a.n, false, false};
+  if (a.n == 1 && (b.n > 0 || !b.rotations)) return {b.n, true, false};
+  if (b.n == 1 && (a.n > 0 || !a.rotations)) return {a.n, false, true};
+  const bool empty_stack = (a.n == 0 && a.rotations) || (b.n == 0 && b.rotations);
+  throw py::value_error(std::string(operation) + ": " + a.text() + " and " + b.text() +
+                        (empty_stack && (a.n == 1 || b.n == 1)
+                             ? ": an empty stack of rotations pairs only with an empty input, not with one row."
+                             : ": the counts must match, or one of them be 1."));
+}
+
+/// The shape of a result of `tail` per row for `n` rows, with no leading N when `single`.
+inline std::vector<py::ssize_t> stack_shape(std::size_t n, bool single, std::initializer_list<py::ssize_t> tail) {
+  std::vector<py::ssize_t> s;
+  if (!single) s.push_back(static_cast<py::ssize_t>(n));
+  for (const py::ssize_t extent : tail) s.push_back(extent);  // (insert: a GCC 12 false warning)
+  return s;
 }
 
 }  // namespace quatframe::python

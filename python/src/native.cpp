@@ -30,13 +30,21 @@ struct Rows {
   bool single = false;
   [[nodiscard]] const T* row(std::size_t i) const { return array.data() + i * width; }
   std::size_t width = 0;
+  /// This input as one side of pair_rows, e.g. "3 rotations (shape (3, 4))".
+  [[nodiscard]] Operand rotations() const { return rotations_of(n, shape_text(array)); }
+  [[nodiscard]] Operand vectors(const char* noun = "vector", const char* nouns = "vectors") const {
+    return vectors_of(n, shape_text(array), noun, nouns);
+  }
 };
 
+/// The rows of `obj`, the caller's memory or a private copy (Memory::own: what is checked, or
+/// becomes a FrameRotation, is computed from memory no other thread can write).
 template <typename T>
-Rows<T> rows(const py::object& obj, std::size_t width, const char* what) {
+Rows<T> rows(const py::object& obj, std::size_t width, const char* what, Memory memory = Memory::caller) {
   Rows<T> r;
   r.array = CArray<T>::ensure(obj);
   if (!r.array) throw py::value_error(std::string("Expected `") + what + "` to be an array of numbers.");
+  if (memory == Memory::own) r.array = private_copy(std::move(r.array));
   r.width = width;
   const auto w = static_cast<py::ssize_t>(width);
   if (r.array.ndim() == 1 && r.array.shape(0) == w) {
@@ -53,10 +61,7 @@ Rows<T> rows(const py::object& obj, std::size_t width, const char* what) {
 
 /// The shape of a result of `tail` per row for inputs of `n` rows (no leading N when single).
 std::vector<py::ssize_t> shape_for(std::size_t n, bool single, std::initializer_list<py::ssize_t> tail) {
-  std::vector<py::ssize_t> s;
-  if (!single) s.push_back(static_cast<py::ssize_t>(n));
-  for (const py::ssize_t extent : tail) s.push_back(extent);  // (insert: a GCC 12 false warning)
-  return s;
+  return stack_shape(n, single, tail);
 }
 
 /// Runs f(i) for every row with the GIL released; a quatframe::Error of row i becomes a
@@ -119,7 +124,7 @@ so3::Perturbation perturbation(const std::string& form) {
 
 template <typename T>
 py::array checked_quaternions(const py::object& q_in, double tol) {
-  const Rows<T> q = rows<T>(q_in, 4, "q_wxyz");
+  const Rows<T> q = rows<T>(q_in, 4, "q_wxyz", Memory::own);
   auto out = CArray<T>(shape_for(q.n, q.single, {4}));
   T* o = out.mutable_data();
   each_row(q.n, q.single, "quaternion", [&](std::size_t i) {
@@ -141,7 +146,7 @@ py::array matrices_of(const py::object& q_in) {
 }
 
 py::array quaternions_of_matrices(const py::object& m_in, double tol) {
-  const MatrixStack stack = matrix_stack(m_in);
+  const MatrixStack stack = matrix_stack(m_in, Memory::own);
   const CArray<double>& a = stack.array;
   const std::size_t n = stack.n;
   const bool single = stack.single;
@@ -160,7 +165,7 @@ template <typename T>
 py::array quaternions_of_euler(const py::object& angles_in, const std::string& seq, const std::string& frame) {
   const EulerSequence sequence = EulerSequence::parse(seq);
   const EulerFrame f = euler_frame(frame);
-  const Rows<T> a = rows<T>(angles_in, 3, "angles");
+  const Rows<T> a = rows<T>(angles_in, 3, "angles", Memory::own);
   require_finite_rows(a.array.data(), a.n, 3, "`angles`");
   auto out = CArray<T>(shape_for(a.n, a.single, {4}));
   T* o = out.mutable_data();
@@ -188,7 +193,7 @@ py::tuple euler_of(const py::object& q_in, const std::string& seq, const std::st
 /// Three-vector representations both ways (rotation vector, MRP, Gibbs).
 template <typename F>
 py::array from_three(const py::object& v_in, const char* what, F&& f) {
-  const Rows<double> v = rows<double>(v_in, 3, what);
+  const Rows<double> v = rows<double>(v_in, 3, what, Memory::own);
   auto out = CArray<double>(shape_for(v.n, v.single, {4}));
   double* o = out.mutable_data();
   each_row(v.n, v.single, what, [&](std::size_t i) { put(o + 4 * i, f(vec_at(v.row(i)))); });
@@ -204,21 +209,20 @@ py::array to_three(const py::object& q_in, F&& f) {
 }
 
 py::array quaternions_of_axis_angle(const py::object& axis_in, const py::object& angle_in, double tol) {
-  const Rows<double> axis = rows<double>(axis_in, 3, "axis");
-  const auto angle = CArray<double>::ensure(angle_in);
+  const Rows<double> axis = rows<double>(axis_in, 3, "axis", Memory::own);
+  auto angle = CArray<double>::ensure(angle_in);
   if (!angle) throw py::value_error("Expected `angle` to be an array of numbers.");
-  const auto na = static_cast<std::size_t>(angle.size());
-  if (angle.ndim() > 1 || (na != axis.n && na != 1 && axis.n != 1)) {
-    throw py::value_error("Expected one angle per axis, one angle or one axis; got " + std::to_string(axis.n) +
-                          " axes and angle of shape " + shape_text(angle) + ".");
+  if (angle.ndim() > 1) {
+    throw py::value_error("Expected `angle` to be a number or a 1-D array, got shape " + shape_text(angle) + ".");
   }
-  const std::size_t n = std::max(na, axis.n);
+  angle = private_copy(std::move(angle));
+  const Pairing rows = pair_rows("from_axis_angle", axis.vectors("axis", "axes"),
+                                 vectors_of(static_cast<std::size_t>(angle.size()), shape_text(angle), "angle", "angles"));
   const bool single = axis.single && angle.ndim() == 0;
-  auto out = CArray<double>(shape_for(n, single, {4}));
+  auto out = CArray<double>(shape_for(rows.n, single, {4}));
   double* o = out.mutable_data();
-  each_row(n, single, "rotation", [&](std::size_t i) {
-    put(o + 4 * i,
-        quaternion_from_axis_angle(vec_at(axis.row(axis.n == 1 ? 0 : i)), angle.data()[na == 1 ? 0 : i], tol));
+  each_row(rows.n, single, "rotation", [&](std::size_t i) {
+    put(o + 4 * i, quaternion_from_axis_angle(vec_at(axis.row(rows.first(i))), angle.data()[rows.second(i)], tol));
   });
   return std::move(out);
 }
@@ -290,47 +294,49 @@ template <typename T>
 py::array compose_of(const py::object& a_in, const py::object& b_in) {
   const Rows<T> a = rows<T>(a_in, 4, "a_wxyz");
   const Rows<T> b = rows<T>(b_in, 4, "b_wxyz");
-  if (a.n != b.n && a.n != 1 && b.n != 1) {
-    throw py::value_error("Expected equal numbers of rotations or a single rotation on either side, got " +
-                          std::to_string(a.n) + " and " + std::to_string(b.n) + ".");
-  }
-  const std::size_t n = std::max(a.n, b.n);
+  const Pairing p = pair_rows("compose", a.rotations(), b.rotations());
+  const std::size_t n = p.n;
   auto out = CArray<T>(shape_for(n, a.single && b.single, {4}));
   T* o = out.mutable_data();
   const GilRelease release(n);
   if (a.n == b.n) {
     compose_rotations(a.array.data(), b.array.data(), o, n);  // the batch kernel
   } else {
-    for (std::size_t i = 0; i < n; ++i) {
-      put(o + 4 * i, quat_at(a.row(a.n == 1 ? 0 : i)) * quat_at(b.row(b.n == 1 ? 0 : i)));
-    }
+    for (std::size_t i = 0; i < n; ++i) put(o + 4 * i, quat_at(a.row(p.first(i))) * quat_at(b.row(p.second(i))));
   }
   return std::move(out);
 }
+
+constexpr std::size_t kBlock = 2048;  // vectors per block: 48 KiB in, 48 KiB out (double)
 
 /// q ⊗ (0, v) ⊗ q* per row: one rotation and many vectors goes to the batch kernel.
 template <typename T>
 py::array transform_of(const py::object& q_in, const py::object& v_in) {
   const Rows<T> q = rows<T>(q_in, 4, "q_wxyz");
   const Rows<T> v = rows<T>(v_in, 3, "vectors");
-  if (q.n != v.n && q.n != 1 && v.n != 1) {
-    throw py::value_error("Expected equal numbers of rotations and vectors, or one of either, got " +
-                          std::to_string(q.n) + " rotations and " + std::to_string(v.n) + " vectors.");
-  }
-  require_finite_rows(v.array.data(), v.n, 3, "`vectors`");
-  const std::size_t n = std::max(q.n, v.n);
+  const Pairing p = pair_rows("apply", q.rotations(), v.vectors());
+  const std::size_t n = p.n;
   auto out = CArray<T>(shape_for(n, q.single && v.single, {3}));
   T* o = out.mutable_data();
   const GilRelease release(n);
-  if (q.n == 1) {
-    transform_vectors(quat_at(q.row(0)), v.array.data(), o, n);  // through M(q), computed once
-  } else if (q.n == v.n) {
-    transform_vectors(q.array.data(), v.array.data(), o, n);  // q[i] ⊗ v[i] ⊗ q[i]*
-  } else {
-    for (std::size_t i = 0; i < n; ++i) {
-      const T* p = v.row(v.n == 1 ? 0 : i);
-      put(o + 3 * i, transform(quat_at(q.row(q.n == 1 ? 0 : i)), Vector3<T>(p[0], p[1], p[2])));
+  // A block at a time, each block's results checked while they are in cache (the input is the
+  // caller's memory: what must be finite is what comes out, see require_finite_results).
+  for (std::size_t first = 0; first < n; first += kBlock) {
+    const std::size_t count = std::min(kBlock, n - first);
+    T* out_block = o + 3 * first;
+    if (q.n == 1) {
+      transform_vectors(quat_at(q.row(0)), v.row(first), out_block, count);  // through M(q), computed once
+    } else if (q.n == v.n) {
+      transform_vectors(q.row(first), v.row(first), out_block, count);  // q[i] ⊗ v[i] ⊗ q[i]*
+    } else {
+      const T* x = v.row(0);
+      const Vector3<T> one(x[0], x[1], x[2]);
+      for (std::size_t i = 0; i < count; ++i) put(out_block + 3 * i, transform(quat_at(q.row(first + i)), one));
     }
+    require_finite_results(out_block, count, first, "`vectors`", [&](std::size_t i) {
+      const std::size_t r = p.second(i);
+      return std::pair<std::size_t, const T*>(r, v.row(r));
+    });
   }
   return std::move(out);
 }
@@ -338,8 +344,9 @@ py::array transform_of(const py::object& q_in, const py::object& v_in) {
 py::array slerp_of(const py::object& q0_in, const py::object& q1_in, const py::object& s_in) {
   const Rows<double> q0 = rows<double>(q0_in, 4, "q0_wxyz");
   const Rows<double> q1 = rows<double>(q1_in, 4, "q1_wxyz");
-  const auto s = CArray<double>::ensure(s_in);
+  auto s = CArray<double>::ensure(s_in);
   if (!s || s.ndim() > 1) throw py::value_error("Expected `fractions` to be a number or a 1-D array of numbers.");
+  s = private_copy(std::move(s));
   if (!q0.single || !q1.single) throw py::value_error("Expected one rotation at each end, shape (4,).");
   const auto n = static_cast<std::size_t>(s.size());
   auto out = CArray<double>(shape_for(n, s.ndim() == 0, {4}));
@@ -413,7 +420,8 @@ py::tuple relative_of(const py::object& g_from_a, const py::object& g_from_b) {
 
 template <typename F>
 py::array vector_to_matrix(const py::object& v_in, F&& f) {
-  const Rows<double> v = rows<double>(v_in, 3, "phi");
+  const Rows<double> v = rows<double>(v_in, 3, "phi", Memory::own);
+  require_finite_rows(v.array.data(), v.n, 3, "`phi`");
   auto out = CArray<double>(shape_for(v.n, v.single, {3, 3}));
   double* o = out.mutable_data();
   each_row(v.n, v.single, "vector", [&](std::size_t i) { put(o + 9 * i, f(vec_at(v.row(i)))); });
@@ -423,14 +431,13 @@ py::array vector_to_matrix(const py::object& v_in, F&& f) {
 py::array plus_of(const py::object& x_in, const py::object& phi_in, const std::string& form) {
   const so3::Perturbation p = perturbation(form);
   const Rows<double> x = rows<double>(x_in, 4, "x_wxyz");
-  const Rows<double> phi = rows<double>(phi_in, 3, "phi");
-  if (x.n != phi.n && x.n != 1 && phi.n != 1)
-    throw py::value_error("Expected as many tangents as rotations, or one of either.");
-  const std::size_t n = std::max(x.n, phi.n);
-  auto out = CArray<double>(shape_for(n, x.single && phi.single, {4}));
+  const Rows<double> phi = rows<double>(phi_in, 3, "phi", Memory::own);
+  const Pairing rows = pair_rows("plus", x.rotations(), phi.vectors("tangent", "tangents"));
+  require_finite_rows(phi.array.data(), phi.n, 3, "`phi`");
+  auto out = CArray<double>(shape_for(rows.n, x.single && phi.single, {4}));
   double* o = out.mutable_data();
-  each_row(n, x.single && phi.single, "rotation", [&](std::size_t i) {
-    put(o + 4 * i, so3::plus(quat_at(x.row(x.n == 1 ? 0 : i)), vec_at(phi.row(phi.n == 1 ? 0 : i)), p));
+  each_row(rows.n, x.single && phi.single, "rotation", [&](std::size_t i) {
+    put(o + 4 * i, so3::plus(quat_at(x.row(rows.first(i))), vec_at(phi.row(rows.second(i))), p));
   });
   return std::move(out);
 }
@@ -439,13 +446,11 @@ py::array minus_of(const py::object& y_in, const py::object& x_in, const std::st
   const so3::Perturbation p = perturbation(form);
   const Rows<double> y = rows<double>(y_in, 4, "y_wxyz");
   const Rows<double> x = rows<double>(x_in, 4, "x_wxyz");
-  if (x.n != y.n && x.n != 1 && y.n != 1)
-    throw py::value_error("Expected equal numbers of rotations, or one of either.");
-  const std::size_t n = std::max(x.n, y.n);
-  auto out = CArray<double>(shape_for(n, x.single && y.single, {3}));
+  const Pairing rows = pair_rows("minus", y.rotations(), x.rotations());
+  auto out = CArray<double>(shape_for(rows.n, x.single && y.single, {3}));
   double* o = out.mutable_data();
-  each_row(n, x.single && y.single, "rotation", [&](std::size_t i) {
-    put(o + 3 * i, so3::minus(quat_at(y.row(y.n == 1 ? 0 : i)), quat_at(x.row(x.n == 1 ? 0 : i)), p));
+  each_row(rows.n, x.single && y.single, "rotation", [&](std::size_t i) {
+    put(o + 3 * i, so3::minus(quat_at(y.row(rows.first(i))), quat_at(x.row(rows.second(i))), p));
   });
   return std::move(out);
 }
@@ -589,12 +594,10 @@ void bind_native(py::module_& m) {
       [](const py::object& a_in, const py::object& b_in) {
         const Rows<double> a = rows<double>(a_in, 4, "a_wxyz");
         const Rows<double> b = rows<double>(b_in, 4, "b_wxyz");
-        if (a.n != b.n && a.n != 1 && b.n != 1)
-          throw py::value_error("Expected equal numbers of rotations, or one of either.");
-        const std::size_t n = std::max(a.n, b.n);
-        auto out = CArray<double>(shape_for(n, a.single && b.single, {}));
-        for (std::size_t i = 0; i < n; ++i) {
-          out.mutable_data()[i] = angular_distance(quat_at(a.row(a.n == 1 ? 0 : i)), quat_at(b.row(b.n == 1 ? 0 : i)));
+        const Pairing p = pair_rows("angle_to", a.rotations(), b.rotations());
+        auto out = CArray<double>(shape_for(p.n, a.single && b.single, {}));
+        for (std::size_t i = 0; i < p.n; ++i) {
+          out.mutable_data()[i] = angular_distance(quat_at(a.row(p.first(i))), quat_at(b.row(p.second(i))));
         }
         return out;
       },

@@ -18,6 +18,7 @@
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <quatframe/batch.hpp>
@@ -45,13 +46,13 @@ class Numbers {
   }
   Numbers(const Numbers& o) : Numbers(o.data(), o.size()) {}
   Numbers(Numbers&& o) noexcept : heap_(std::move(o.heap_)), size_(o.size_) {
-    std::copy(o.inline_.begin(), o.inline_.end(), inline_.begin());
+    if (!heap_) std::copy(o.inline_.begin(), o.inline_.begin() + size_, inline_.begin());  // only what was written
   }
   Numbers& operator=(const Numbers& o) { return *this = Numbers(o); }
   Numbers& operator=(Numbers&& o) noexcept {
     heap_ = std::move(o.heap_);
     size_ = o.size_;
-    inline_ = o.inline_;
+    if (!heap_) std::copy(o.inline_.begin(), o.inline_.begin() + size_, inline_.begin());
     return *this;
   }
   ~Numbers() = default;
@@ -123,10 +124,7 @@ void put_xyzw(double* out, const Quaternion<double>& q) {
 
 /// (N, …) or (…) as scipy shapes its results: the leading N only for a stack.
 std::vector<py::ssize_t> result_shape(const ScipyRotation& r, std::initializer_list<py::ssize_t> tail) {
-  std::vector<py::ssize_t> shape;
-  if (!r.single()) shape.push_back(static_cast<py::ssize_t>(r.size()));
-  for (const py::ssize_t extent : tail) shape.push_back(extent);  // (insert: a GCC 12 false warning)
-  return shape;
+  return stack_shape(r.size(), r.single(), tail);
 }
 
 /// The leading count of a (width,) or (N, width) array, or -1 when the shape is neither.
@@ -144,6 +142,33 @@ py::ssize_t rows_of(const py::array& a, py::ssize_t width, bool& single) {
 
 // ---------------------------------------------------------------- construction
 
+/// ‖q‖ of scipy's (x, y, z, w), summed in that order (scipy's bits), or through q / max|qₖ| when
+/// the plain sum of squares overflows or underflows: (1e300, 0, 0, 0) and (1e-310, 0, 0, 0) are
+/// finite, non-zero quaternions (scipy 1.10 makes the first zero and calls the second zero).
+/// NaN for a NaN or an infinity; 0 only for the zero quaternion.
+double xyzw_norm(const double* q) {
+  const double plain = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (plain < std::numeric_limits<double>::infinity() && plain > 1e-150) return plain;
+  const double largest = std::max(std::max(std::abs(q[0]), std::abs(q[1])), std::max(std::abs(q[2]), std::abs(q[3])));
+  if (!(largest < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::quiet_NaN();
+  if (largest == 0.0) return 0.0;
+  const double a = q[0] / largest, b = q[1] / largest, c = q[2] / largest, d = q[3] / largest;
+  return largest * std::sqrt(a * a + b * b + c * c + d * d);
+}
+
+/// q / ‖q‖ in place (q has 4 finite numbers, not all zero): through q / max|qₖ| when ‖q‖ itself
+/// is out of range, where q / ‖q‖ would overflow or lose its precision.
+void normalize_xyzw(double* q, double norm) {
+  if (norm < std::numeric_limits<double>::infinity() && norm > 1e-150) {
+    for (int k = 0; k < 4; ++k) q[k] /= norm;
+    return;
+  }
+  const double largest = std::max(std::max(std::abs(q[0]), std::abs(q[1])), std::max(std::abs(q[2]), std::abs(q[3])));
+  for (int k = 0; k < 4; ++k) q[k] /= largest;
+  const double scaled = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  for (int k = 0; k < 4; ++k) q[k] /= scaled;
+}
+
 ScipyRotation from_quat(const py::object& quat, bool normalize) {
   const auto a = CArray<double>::ensure(quat);
   if (!a) throw py::value_error("Expected `quat` to be an array of numbers.");
@@ -155,22 +180,21 @@ ScipyRotation from_quat(const py::object& quat, bool normalize) {
   {
     const GilRelease release(count);
     for (std::size_t i = 0; i < count; ++i) {
-      double* q = xyzw.data() + 4 * i;
-      const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      double* q = xyzw.data() + 4 * i;  // a private copy: what is checked is what is kept
+      const double norm = xyzw_norm(q);
       if (!std::isfinite(norm)) {
         throw py::value_error("Found a NaN or an infinity in `quat` (quaternion " + std::to_string(i) + ").");
       }
       if (norm == 0.0) throw py::value_error("Found zero norm quaternions in `quat`.");
-      if (normalize) {
-        for (int k = 0; k < 4; ++k) q[k] /= norm;
-      }
+      if (normalize) normalize_xyzw(q, norm);
     }
   }
   return {std::move(xyzw), single};
 }
 
 ScipyRotation from_matrix(const py::object& matrix) {
-  const MatrixStack stack = matrix_stack(matrix);
+  // The caller's memory: each result is checked (finite, then normalised), not the input.
+  const MatrixStack stack = matrix_stack(matrix, Memory::caller);
   const CArray<double>& a = stack.array;
   const std::size_t n = stack.n;
   const bool single = stack.single;
@@ -203,13 +227,14 @@ ScipyRotation from_matrix(const py::object& matrix) {
 /// From a rotation vector or MRP: `kind` is scipy's parameter name for the messages.
 template <typename Convert>
 ScipyRotation from_vectors(const py::object& vectors, const char* kind, Convert&& to_frame_quaternion) {
-  const auto a = CArray<double>::ensure(vectors);
+  auto a = CArray<double>::ensure(vectors);
   if (!a) throw py::value_error(std::string("Expected `") + kind + "` to be an array of numbers.");
   bool single = false;
   const py::ssize_t n = rows_of(a, 3, single);
   if (n < 0) {
     throw py::value_error(std::string("Expected `") + kind + "` to have shape (3,) or (N, 3), got " + shape_text(a));
   }
+  a = private_copy(std::move(a));  // checked, then computed from with the GIL released
   const auto count = static_cast<std::size_t>(n);
   require_finite_rows(a.data(), count, 3, (std::string("`") + kind + "`").c_str());
   Numbers xyzw(4 * count);
@@ -246,7 +271,7 @@ bool check_sequence(const std::string& seq, std::size_t count) {
 ScipyRotation from_euler(const std::string& seq, const py::object& angles_in, bool degrees) {
   const bool intrinsic = check_sequence(seq, 0);
   const auto axes = static_cast<py::ssize_t>(seq.size());
-  const auto a = CArray<double>::ensure(angles_in);
+  auto a = CArray<double>::ensure(angles_in);
   if (!a) throw py::value_error("Expected `angles` to be an array of numbers.");
   bool single = false;
   py::ssize_t n = -1;
@@ -269,6 +294,7 @@ ScipyRotation from_euler(const std::string& seq, const py::object& angles_in, bo
   }
   const auto count = static_cast<std::size_t>(n);
   const auto width = static_cast<std::size_t>(axes);
+  a = private_copy(std::move(a));  // checked, then computed from with the GIL released
   require_finite_rows(a.data(), count, width, "`angles`");
   const double scale = degrees ? kPi / 180.0 : 1.0;
   Numbers xyzw(4 * count);
@@ -385,20 +411,14 @@ py::array as_euler(const ScipyRotation& r, const std::string& seq, bool degrees)
 // ---------------------------------------------------------------- operations
 
 ScipyRotation compose(const ScipyRotation& p, const ScipyRotation& q) {
-  const std::size_t np = p.size();
-  const std::size_t nq = q.size();
-  if (np != nq && np != 1 && nq != 1) {
-    throw py::value_error("Expected equal number of rotations in both or a single rotation in either object, got " +
-                          std::to_string(np) + " rotations in first and " + std::to_string(nq) +
-                          " rotations in second object.");
-  }
-  const std::size_t n = std::max(np, nq);
+  const Pairing rows = pair_rows("compose", rotations_of(p.size()), rotations_of(q.size()));
+  const std::size_t n = rows.n;
   Numbers xyzw(4 * n);
   {
     const GilRelease release(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const double* a = p.data() + 4 * (np == 1 ? 0 : i);
-      const double* b = q.data() + 4 * (nq == 1 ? 0 : i);
+      const double* a = p.data() + 4 * rows.first(i);
+      const double* b = q.data() + 4 * rows.second(i);
       // scipy's p * q applies q first: the Hamilton product p ⊗ q of the active quaternions.
       // Normalised, as scipy does, so that repeated products stay unit.
       const Quaternion<double> c =
@@ -436,40 +456,36 @@ py::array apply(const ScipyRotation& r, const py::object& vectors, bool inverse_
   const py::ssize_t nv = rows_of(v, 3, single_vector);
   if (nv < 0) throw py::value_error("Expected input of shape (3,) or (P, 3), got " + shape_text(v) + ".");
   const auto n_vectors = static_cast<std::size_t>(nv);
-  const std::size_t n_rotations = r.size();
-  if (n_vectors != 1 && n_rotations != 1 && n_vectors != n_rotations) {
-    throw py::value_error(
-        "Expected equal numbers of rotations and vectors , or a single rotation, or a single vector, got " +
-        std::to_string(n_rotations) + " rotations and " + std::to_string(n_vectors) + " vectors.");
-  }
-  const std::size_t n = std::max(n_vectors, n_rotations);
-  std::vector<py::ssize_t> shape;
-  if (!(r.single() && single_vector)) shape.push_back(static_cast<py::ssize_t>(n));
-  shape.push_back(3);
-  auto out = empty_array<double>(shape);
+  const Pairing rows = pair_rows("apply", rotations_of(r.size()), vectors_of(n_vectors, shape_text(v)));
+  const std::size_t n = rows.n;
+  auto out = empty_array<double>(stack_shape(n, r.single() && single_vector, {3}));
   double* o = out.mutable_data();
   const double* in = v.data();
   const double s = inverse_rotation ? -1.0 : 1.0;
+  // `vectors` is the caller's memory, read once with the GIL released: each block's results are
+  // checked while in cache (require_finite_results), not the input before it is used.
+  const auto input_row = [in, &rows](std::size_t i) {
+    const std::size_t row = rows.second(i);
+    return std::pair<std::size_t, const double*>(row, in + 3 * row);
+  };
   const GilRelease release(n);
-  if (n_rotations == 1) {
-    // One rotation, many vectors: the batch kernel through R(q), computed once, a block at a
-    // time, each block checked for NaN and infinity just before it is rotated (so that it is
-    // read from memory once, not once for the check and once for the rotation).
+  if (r.size() == 1) {
+    // One rotation, many vectors: the batch kernel through R(q), computed once, a block at a time.
     const double* q = r.data();
     const Quaternion<double> rotation(q[3], s * q[0], s * q[1], s * q[2]);
     constexpr std::size_t kBlock = 2048;  // vectors: 48 KiB in, 48 KiB out
-    for (std::size_t first = 0; first < n_vectors; first += kBlock) {
-      const std::size_t count = std::min(kBlock, n_vectors - first);
-      require_finite_rows(in + 3 * first, count, 3, "`vectors`", first);
-      transform_vectors(rotation, in + 3 * first, o + 3 * first, count);
+    for (std::size_t first = 0; first < n; first += kBlock) {
+      const std::size_t count = std::min(kBlock, n - first);
+      transform_vectors(rotation, in + 3 * rows.second(first), o + 3 * first, count);
+      require_finite_results(o + 3 * first, count, first, "`vectors`", input_row);
     }
     return std::move(out);
   }
-  require_finite_rows(in, n_vectors, 3, "`vectors`");
-  if (n_vectors == n_rotations) {
+  if (n_vectors == r.size()) {
     // A rotation per vector: the batch kernel q ⊗ v ⊗ q*, on chunks reordered to (w, x, y, z).
-    for_wxyz_chunks(r, inverse_rotation, [in, o](const double* wxyz, std::size_t first, std::size_t count) {
+    for_wxyz_chunks(r, inverse_rotation, [in, o, &input_row](const double* wxyz, std::size_t first, std::size_t count) {
       transform_vectors(wxyz, in + 3 * first, o + 3 * first, count);
+      require_finite_results(o + 3 * first, count, first, "`vectors`", input_row);
     });
     return std::move(out);
   }
@@ -481,6 +497,7 @@ py::array apply(const ScipyRotation& r, const py::object& vectors, bool inverse_
     o[3 * i + 1] = y.y();
     o[3 * i + 2] = y.z();
   }
+  require_finite_results(o, n, 0, "`vectors`", input_row);
   return std::move(out);
 }
 
@@ -496,10 +513,10 @@ ScipyRotation mean(const ScipyRotation& r, const py::object& weights_in) {
       throw py::value_error("Expected `weights` to have number of values equal to number of rotations, got " +
                             std::to_string(w.shape(0)) + " values and " + std::to_string(r.size()) + " rotations.");
     }
-    for (py::ssize_t i = 0; i < w.shape(0); ++i) {
-      if (w.data()[i] < 0) throw py::value_error("`weights` must be non-negative.");
+    weights.assign(w.data(), w.data() + w.shape(0));  // copied first: what is checked is what is used
+    for (const double x : weights) {
+      if (x < 0) throw py::value_error("`weights` must be non-negative.");
     }
-    weights.assign(w.data(), w.data() + w.shape(0));
   }
   ChordalMean<double> sum;
   {
@@ -539,10 +556,10 @@ py::tuple align_vectors(const py::object& a_in, const py::object& b_in, const py
       throw py::value_error("Expected `weights` to have number of values equal to number of input vectors, got " +
                             std::to_string(w.shape(0)) + " values and " + std::to_string(n) + " vectors.");
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (w.data()[i] < 0) throw py::value_error("`weights` may not contain negative values");
+    weights.assign(w.data(), w.data() + n);  // copied first: what is checked is what is used
+    for (const double x : weights) {
+      if (x < 0) throw py::value_error("`weights` may not contain negative values");
     }
-    weights.assign(w.data(), w.data() + n);
   }
   std::vector<Vector3<double>> in_b(n);
   std::vector<Vector3<double>> in_a(n);
@@ -578,6 +595,31 @@ py::tuple align_vectors(const py::object& a_in, const py::object& b_in, const py
     }
   }
   return py::make_tuple(rotation, fit.rssd, sensitivity);
+}
+
+/// A Rotation from its pickled state (quaternions, single), checked as from_quat checks: a state
+/// is data from outside (a file), so its quaternions must be finite, of unit norm to 1e-12 (they
+/// are kept as they are, bit for bit) and of the shape its `single` says.
+ScipyRotation from_state(const py::tuple& state) {
+  if (state.size() != 2) throw py::value_error("A Rotation's state is (quaternions, single).");
+  const bool single = state[1].cast<bool>();
+  const auto q = private_copy(CArray<double>::ensure(state[0]));
+  if (!q) throw py::value_error("Expected the quaternions of a Rotation's state to be an array of numbers.");
+  const bool shape_ok = single ? (q.ndim() == 1 && q.shape(0) == 4) : (q.ndim() == 2 && q.shape(1) == 4);
+  if (!shape_ok) {
+    throw py::value_error(std::string("Expected the quaternions of a ") + (single ? "single " : "stacked ") +
+                          "Rotation's state to have shape " + (single ? "(4,)" : "(N, 4)") + ", got " + shape_text(q) +
+                          ".");
+  }
+  const auto n = static_cast<std::size_t>(q.size()) / 4;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double norm = xyzw_norm(q.data() + 4 * i);
+    if (!(std::abs(norm - 1.0) <= 1e-12)) {
+      throw py::value_error("Expected unit quaternions in a Rotation's state; quaternion " + std::to_string(i) +
+                            " has norm " + std::to_string(norm) + ".");
+    }
+  }
+  return {Numbers(q.data(), 4 * n), single};
 }
 
 // ---------------------------------------------------------------- the single-rotation fast path
@@ -617,12 +659,13 @@ PyObject* fast_from_quat(PyObject* /*static*/, PyObject* quat) noexcept {
     if (Exact::check_(quat)) {
       const auto a = py::reinterpret_borrow<Exact>(quat);
       if (a.ndim() == 1 && a.shape(0) == 4) {
-        const double* q = a.data();
-        const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        // Copied first, so that what is checked is what is kept; the general path's norm and
+        // division, so that both give the same bits.
+        std::array<double, 4> q{a.data()[0], a.data()[1], a.data()[2], a.data()[3]};
+        const double norm = xyzw_norm(q.data());
         if (std::isfinite(norm) && norm != 0.0) {
-          return py::cast(ScipyRotation(Numbers{q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm}, true))
-              .release()
-              .ptr();
+          normalize_xyzw(q.data(), norm);
+          return py::cast(ScipyRotation(Numbers{q[0], q[1], q[2], q[3]}, true)).release().ptr();
         }
       }
     }
@@ -761,11 +804,7 @@ intrinsic, in lower case extrinsic. See docs/python.md for where quatframe diffe
           },
           "Internal: the (N, 4) storage itself, writeable, for numpy indexing.");
   cls.def(py::pickle([](const ScipyRotation& r) { return py::make_tuple(as_quat(r), r.single()); },
-                     [](const py::tuple& state) {
-                       const auto q = CArray<double>::ensure(state[0]);
-                       return ScipyRotation(Numbers(q.data(), static_cast<std::size_t>(q.size())),
-                                            state[1].cast<bool>());
-                     }));
+                     [](const py::tuple& state) { return from_state(state); }));
   install_fast_path(cls);
 }
 
