@@ -357,7 +357,6 @@ template <typename T>
 [[nodiscard]] LockReport<T> euler_from_matrix_entries(const Matrix3<T>& m, const EulerPlan& plan,
                                                       const T& lock_tolerance, T* angles) {
   using std::abs;
-  using std::atan2;
   using std::sqrt;
   const auto R = [&m](int row, int col) -> const T& { return m(col, row); };  // R = mᵀ
   // √(a² + b²) of two entries (|a|, |b| ≤ 1 + tol: no overflow; a square that underflows is of
@@ -369,48 +368,43 @@ template <typename T>
   // The left factor's axis L (k Tait–Bryan, i proper) turns e_j into cos·e_j + σ·sin·e_m.
   const int mm = plan.proper ? k : i;
   const T sigma = plan.proper ? s : T(-s);
-  T e0, e1, e2, distance;
-  bool snapped;
+  // The caller's third angle (e2 extrinsic, e0 intrinsic) is atan2(y, x) of its product entries,
+  // (x, y) = h·(cos, sin) with h = cos e1 (Tait–Bryan) or sin e1 (proper); h is also what the
+  // middle angle needs, and (x, y)/h is the third's cosine and sine without a sin_cos.
+  //   Tait–Bryan: −s·R_ki = sin e1, (s·R_kj, R_kk) = cos e1 (sin e0, cos e0), (s·R_ji, R_ii) = cos e1 (sin e2, cos e2);
+  //   proper: R_ii = cos e1, (R_ij, s·R_ik) = sin e1 (sin e0, cos e0), (R_ji, −s·R_ki) = sin e1 (sin e2, cos e2).
+  T x, y;
   if (plan.proper) {
-    // R_ii = cos e1, (R_ij, s·R_ik) = sin e1 (sin e0, cos e0), (R_ji, −s·R_ki) = sin e1 (sin e2, cos e2).
-    const T sin_middle = length(R(i, j), R(i, k));
-    e1 = atan2(sin_middle, R(i, i));
-    distance = atan2(sin_middle, abs(R(i, i)));
-    snapped = sin_middle <= snap;
+    x = plan.extrinsic ? T(-s * R(k, i)) : T(s * R(i, k));
+    y = plan.extrinsic ? R(j, i) : R(i, j);
   } else {
-    // −s·R_ki = sin e1, (s·R_kj, R_kk) = cos e1 (sin e0, cos e0), (s·R_ji, R_ii) = cos e1 (sin e2, cos e2).
-    const T cos_middle = length(R(i, i), R(j, i));
-    e1 = atan2(-s * R(k, i), cos_middle);
-    distance = atan2(cos_middle, abs(R(k, i)));
-    snapped = cos_middle <= snap;
+    x = plan.extrinsic ? R(i, i) : R(k, k);
+    y = plan.extrinsic ? T(s * R(j, i)) : T(s * R(k, j));
   }
+  const T h = length(x, y);
+  const bool snapped = h <= snap;  // h > 4ε otherwise: the divisions below are safe
+  const T c3 = snapped ? T(1) : T(x / h), s3 = snapped ? T(0) : T(y / h);
+  // The four atan2 are independent (the first angle needs the third's cosine and sine, not the
+  // angle): one atan2_n, the header's own atan2 for double and float (detail/atan2.hpp).
+  T ys[4], xs[4], out[4];
+  ys[0] = plan.proper ? h : T(-s * R(k, i)), xs[0] = plan.proper ? R(i, i) : h;  // the middle angle
+  ys[1] = h, xs[1] = plan.proper ? T(abs(R(i, i))) : T(abs(R(k, i)));           // its distance from the lock
+  ys[2] = y, xs[2] = x;                                                         // the third angle
   if (plan.extrinsic) {
-    // The third is e2 (from its product entries, or 0 at the lock); then R_L(e2)ᵀ R = R_j(e1) R_i(e0),
-    // whose row j is row j of R_i(e0): (cos e0 at j, −s·sin e0 at k).
-    if (snapped) {
-      e2 = T(0);
-    } else {
-      e2 = plan.proper ? T(atan2(R(j, i), -s * R(k, i))) : T(atan2(s * R(j, i), R(i, i)));
-    }
-    T s2, c2;
-    sin_cos(e2, s2, c2);
-    const T row_jk = c2 * R(j, k) + sigma * s2 * R(mm, k);
-    const T row_jj = c2 * R(j, j) + sigma * s2 * R(mm, j);
-    e0 = atan2(-s * row_jk, row_jj);
+    // R_L(e2)ᵀ R = R_j(e1) R_i(e0), whose row j is row j of R_i(e0): (cos e0 at j, −s·sin e0 at k).
+    ys[3] = -s * (c3 * R(j, k) + sigma * s3 * R(mm, k));
+    xs[3] = c3 * R(j, j) + sigma * s3 * R(mm, j);
   } else {
-    // The third is e0; then R R_i(e0)ᵀ = R_L(e2) R_j(e1), whose column j is R_L(e2) e_j =
-    // cos e2 · e_j + σ sin e2 · e_m.
-    if (snapped) {
-      e0 = T(0);
-    } else {
-      e0 = plan.proper ? T(atan2(R(i, j), s * R(i, k))) : T(atan2(s * R(k, j), R(k, k)));
-    }
-    T s0, c0;
-    sin_cos(e0, s0, c0);
-    const T col_mj = c0 * R(mm, j) - s * s0 * R(mm, k);
-    const T col_jj = c0 * R(j, j) - s * s0 * R(j, k);
-    e2 = atan2(sigma * col_mj, col_jj);
+    // R R_i(e0)ᵀ = R_L(e2) R_j(e1), whose column j is R_L(e2) e_j = cos e2 · e_j + σ sin e2 · e_m.
+    ys[3] = sigma * (c3 * R(mm, j) - s * s3 * R(mm, k));
+    xs[3] = c3 * R(j, j) - s * s3 * R(j, k);
   }
+  atan2_n<4>(ys, xs, out);
+  T e1 = out[0];
+  const T distance = out[1];
+  const T third = snapped ? T(0) : out[2];
+  T e0 = plan.extrinsic ? out[3] : third;
+  T e2 = plan.extrinsic ? third : out[3];
   if (snapped) {
     const T pi = constant<T>(3.141592653589793238462643383279502884L);
     // The middle angle exactly at its singular value, as from a quaternion.

@@ -36,6 +36,13 @@ template <typename T, int N>
   return largest * sqrt(scaled.squaredNorm());
 }
 
+/// safe_norm kept out of line, for the rare branch of a hot function (so that its code does not
+/// weigh on the caller's inlining and registers).
+template <typename T, int N>
+[[nodiscard]] EIGEN_DONT_INLINE T safe_norm_out_of_line(const Eigen::Matrix<T, N, 1>& v) {
+  return safe_norm(v);
+}
+
 /// Whether a sum of squares s can be square-rooted as it is: it neither overflowed nor lost more
 /// than ε relatively to underflowed terms (s > min/ε). Otherwise safe_norm rescales.
 template <typename T>
@@ -106,15 +113,7 @@ class Quaternion {
   [[nodiscard]] Quaternion inverse() const {
     const T n2 = squared_norm();
     if (detail::plain_square_sum(n2)) return Quaternion(w_ / n2, -x_ / n2, -y_ / n2, -z_ / n2);
-    T largest;
-    const Quaternion u = scaled_by_largest("quaternion to invert", largest);
-    const T u2 = u.squared_norm();  // in [1, 4]
-    Quaternion r(u.w_ / u2 / largest, -u.x_ / u2 / largest, -u.y_ / u2 / largest, -u.z_ / u2 / largest);
-    if (!detail::all_finite(r.wxyz())) {
-      ::quatframe::detail::raise(ErrorCode::out_of_range, "quaternion to invert has norm " + detail::str(norm()) +
-                                                              ": its inverse is out of the floating-point range");
-    }
-    return r;
+    return inverse_rescaled();
   }
 
   /// q / ‖q‖. Throws Error(zero_norm) for a zero quaternion, Error(non_finite) for NaN/Inf; any
@@ -127,10 +126,7 @@ class Quaternion {
       const T n = sqrt(n2);
       return Quaternion(w_ / n, x_ / n, y_ / n, z_ / n);
     }
-    T largest;
-    const Quaternion u = scaled_by_largest("quaternion to normalise", largest);
-    const T n = sqrt(u.squared_norm());  // in [1, 2]
-    return Quaternion(u.w_ / n, u.x_ / n, u.y_ / n, u.z_ / n);
+    return normalized_rescaled();
   }
   /// Normalises in place; throws as normalized().
   void normalize() { *this = normalized(); }
@@ -151,6 +147,26 @@ class Quaternion {
   }
 
  private:
+  // The rare paths, kept out of line so that the common one stays small enough to inline.
+  EIGEN_DONT_INLINE Quaternion normalized_rescaled() const {
+    using std::sqrt;
+    T largest;
+    const Quaternion u = scaled_by_largest("quaternion to normalise", largest);
+    const T n = sqrt(u.squared_norm());  // in [1, 2]
+    return Quaternion(u.w_ / n, u.x_ / n, u.y_ / n, u.z_ / n);
+  }
+  EIGEN_DONT_INLINE Quaternion inverse_rescaled() const {
+    T largest;
+    const Quaternion u = scaled_by_largest("quaternion to invert", largest);
+    const T u2 = u.squared_norm();  // in [1, 4]
+    Quaternion r(u.w_ / u2 / largest, -u.x_ / u2 / largest, -u.y_ / u2 / largest, -u.z_ / u2 / largest);
+    if (!detail::all_finite(r.wxyz())) {
+      ::quatframe::detail::raise(ErrorCode::out_of_range, "quaternion to invert has norm " + detail::str(norm()) +
+                                                              ": its inverse is out of the floating-point range");
+    }
+    return r;
+  }
+
   /// q / max|component| (its largest |component| is 1), the maximum into `largest`, for the rare
   /// q whose squared norm is out of range. Throws Error(non_finite) for NaN/Inf, Error(zero_norm) for 0.
   [[nodiscard]] Quaternion scaled_by_largest(const char* what, T& largest) const {

@@ -221,8 +221,10 @@ template <typename T>
   // ‖φ‖ plainly, unless ‖φ‖² overflowed (‖φ‖ beyond 1e154: a wound but valid angle, not NaN).
   const T t = x <= quatframe::detail::constant<T>((std::numeric_limits<quatframe::detail::base_real_t<T>>::max)())
                   ? T(sqrt(x))
-                  : T(quatframe::detail::safe_norm(phi));
-  return Quaternion<T>(cos(t / T(2)), (-sin(t / T(2)) / t) * phi);
+                  : T(quatframe::detail::safe_norm_out_of_line(phi));
+  T sine, cosine;
+  quatframe::detail::sin_cos(T(t / T(2)), sine, cosine);
+  return Quaternion<T>(cosine, (-sine / t) * phi);
 }
 
 /// Log(q): the tangent vector φ with Exp(φ) = ±q and ‖φ‖ ∈ [0, π], for a unit q (not checked;
@@ -246,7 +248,7 @@ template <typename T>
   // ‖v‖ plainly, unless ‖v‖² overflowed (a non-unit q of 1e200: the result is still that of q/‖q‖).
   const T s = s2 <= quatframe::detail::constant<T>((std::numeric_limits<quatframe::detail::base_real_t<T>>::max)())
                   ? T(sqrt(s2))
-                  : T(quatframe::detail::safe_norm(v));
+                  : T(quatframe::detail::safe_norm_out_of_line(v));
   return (T(-2) * atan2(s, w) / s) * v;
 }
 

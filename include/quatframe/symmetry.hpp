@@ -194,29 +194,40 @@ template <typename T>
   return best;
 }
 
-/// q^t = Exp(t·Log q) for real t: the turn of q (the shorter one, ‖Log q‖ ≤ π) scaled by t about
-/// the same axis; q^0 the identity, q^1 = ±q, q^−1 = q⁻¹, q^½ the half turn. q unit (not checked);
-/// the result is unit for any finite t (beyond two turns the angle is reduced modulo 4π, the
-/// quaternion's period, so that a huge t·θ does not overflow ‖t·Log q‖²).
+namespace detail {
+/// Exp(t·φ) for a t·‖φ‖ that overflows: the angle reduced modulo 4π (the quaternion's period)
+/// first. Out of line: power's rare branch.
 template <typename T>
-[[nodiscard]] Quaternion<T> power(const Quaternion<T>& q, const T& t) noexcept(detail::nothrow_scalar<T>) {
-  const Vector3<T> phi = so3::log(q);
-  const Vector3<T> v = t * phi;
-  const T four_pi = detail::constant<T>(12.56637061435917295385057353311801154L);
-  if (v.squaredNorm() <= four_pi * four_pi) return so3::exp(v);
-  const T theta = detail::fast_norm(phi);
-  if (!(theta > T(0)) || !detail::is_finite(t)) return so3::exp(v);
+[[nodiscard]] EIGEN_DONT_INLINE Quaternion<T> power_reduced(const Vector3<T>& phi, const T& t) {
+  const T four_pi = constant<T>(12.56637061435917295385057353311801154L);
+  const T theta = fast_norm(phi);
+  if (!(theta > T(0))) return Quaternion<T>();
   T reduced;
   if constexpr (std::is_floating_point_v<T>) {
     // θ · (t mod 4π/θ): t·θ modulo 4π to the rounding of t·θ itself, also where t·θ overflows.
     reduced = theta * std::fmod(t, four_pi / theta);
   } else {  // an automatic-differentiation scalar keeps its derivative (value exact while |angle| < 4π/ε)
-    using Real = detail::base_real_t<T>;
+    using Real = base_real_t<T>;
     const T angle = t * theta;
-    const Real turns = std::floor(static_cast<Real>(detail::plain_value(angle) / detail::plain_value(four_pi)));
+    const Real turns = std::floor(static_cast<Real>(plain_value(angle) / plain_value(four_pi)));
     reduced = angle - T(turns) * four_pi;
   }
   return so3::exp(Vector3<T>(phi * T(reduced / theta)));
+}
+}  // namespace detail
+
+/// q^t = Exp(t·Log q) for real t: the turn of q (the shorter one, ‖Log q‖ ≤ π) scaled by t about
+/// the same axis; q^0 the identity, q^1 = ±q, q^−1 = q⁻¹, q^½ the half turn. q unit (not checked);
+/// the result is unit for any finite t (where t·θ overflows, the angle is first reduced modulo
+/// 4π, the quaternion's period).
+template <typename T>
+[[nodiscard]] Quaternion<T> power(const Quaternion<T>& q, const T& t) noexcept(detail::nothrow_scalar<T>) {
+  const Vector3<T> phi = so3::log(q);
+  // so3::exp is unit for any finite argument (its norm rescaled past 1e154); only a t·θ that
+  // overflows (a NaN result) needs the angle reduced first.
+  const Quaternion<T> r = so3::exp(Vector3<T>(t * phi));
+  if (!(r.w() != r.w())) return r;  // not NaN (a NaN t stays NaN below)
+  return detail::power_reduced(phi, t);
 }
 
 }  // namespace quatframe
