@@ -194,6 +194,7 @@ py::tuple euler_of(const py::object& q_in, const std::string& seq, const std::st
 template <typename F>
 py::array from_three(const py::object& v_in, const char* what, F&& f) {
   const Rows<double> v = rows<double>(v_in, 3, what, Memory::own);
+  require_finite_rows(v.array.data(), v.n, 3, (std::string("`") + what + "`").c_str());  // so3::exp checks nothing
   auto out = CArray<double>(shape_for(v.n, v.single, {4}));
   double* o = out.mutable_data();
   each_row(v.n, v.single, what, [&](std::size_t i) { put(o + 4 * i, f(vec_at(v.row(i)))); });
@@ -424,7 +425,12 @@ py::array vector_to_matrix(const py::object& v_in, F&& f) {
   require_finite_rows(v.array.data(), v.n, 3, "`phi`");
   auto out = CArray<double>(shape_for(v.n, v.single, {3, 3}));
   double* o = out.mutable_data();
-  each_row(v.n, v.single, "vector", [&](std::size_t i) { put(o + 9 * i, f(vec_at(v.row(i)))); });
+  each_row(v.n, v.single, "vector", [&](std::size_t i) {
+    put(o + 9 * i, f(vec_at(v.row(i))));
+    if (!all_finite(o + 9 * i, 9)) {  // the Jacobians square |φ|: beyond ~1e154 they overflow
+      throw Error(ErrorCode::non_finite, "the matrix of this `phi` overflows (|phi| too large)");
+    }
+  });
   return std::move(out);
 }
 
@@ -468,7 +474,15 @@ class Spline {
     const auto n = static_cast<std::size_t>(t.size());
     auto out = CArray<double>(shape_for(n, t.ndim() == 0, {static_cast<py::ssize_t>(width)}));
     double* o = out.mutable_data();
-    each_row(n, t.ndim() == 0, "time", [&](std::size_t i) { f(t.data()[i], o + width * i); });
+    each_row(n, t.ndim() == 0, "time", [&](std::size_t i) {
+      const double time = t.data()[i];
+      f(time, o + width * i);
+      // Far outside the keys (extrapolated) or at an infinite time, the spline is not a number.
+      if (!all_finite(o + width * i, width)) {
+        throw Error(ErrorCode::non_finite, "the spline at time " + std::to_string(time) +
+                                               " is not finite (a time too far outside the keys, or not a number)");
+      }
+    });
     return std::move(out);
   }
   [[nodiscard]] const QuaternionSpline<double>& get() const { return spline_; }

@@ -257,3 +257,413 @@ def test_a_thread_writing_nan_into_the_vectors_never_gives_nan_out():
     for build in (one.apply, many.apply, B_from_A.apply):
         built, _ = _race(build, v, finite, seconds=0.7)
         assert built > 0
+
+
+# ================================================================ properties (hypothesis)
+
+PROPERTY = settings(max_examples=150, deadline=None, derandomize=True,
+                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+
+EXTREMES = [np.nan, np.inf, -np.inf, 1e300, -1e300, 1e-300, -1e-300, 5e-324, 1e-310, 0.0, -0.0]
+TAME = st.floats(min_value=-10, max_value=10, allow_nan=False).filter(lambda x: x == 0 or abs(x) > 1e-6)
+COUNTS = [0, 1, 2, 3, 7]
+
+
+@st.composite
+def hostile(draw, width, extra_ndim=True):
+    """An array-like meant for an input of shape (width,) or (N, width): often that, sometimes
+    another shape; float64, float32, int, bool, object of numbers or of junk; C or Fortran order,
+    a non-contiguous or a reversed view; tame values or extreme ones."""
+    n = draw(st.sampled_from(COUNTS))
+    shapes = [(width,), (n, width), (n, width), (n, width)]
+    if extra_ndim:
+        shapes += [(), (n,), (n, width + 1), (n, max(width - 1, 1)), (2, n, width), (width, 1)]
+    shape = draw(st.sampled_from(shapes))
+    size = int(np.prod(shape))
+    extreme = draw(st.booleans())
+    values = draw(st.lists(st.one_of(TAME, st.sampled_from(EXTREMES)) if extreme else TAME,
+                           min_size=size, max_size=size))
+    a = np.array(values, dtype=np.float64).reshape(shape)
+    kind = draw(st.sampled_from(["float64", "float64", "float64", "float32", "int", "bool", "object", "junk", "list"]))
+    if kind == "float32":
+        with np.errstate(over="ignore"):
+            a = a.astype(np.float32)
+    elif kind == "int":
+        a = np.nan_to_num(a, posinf=3, neginf=-3).clip(-5, 5).round().astype(np.int64)
+    elif kind == "bool":
+        a = a != 0
+    elif kind == "object":
+        a = a.astype(object)
+    elif kind == "junk":
+        a = np.array([draw(st.sampled_from(["x", None, "1e3", b"\x00", (1,)])) for _ in range(size)] or ["x"],
+                     dtype=object)[:size].reshape(shape) if size else np.array("junk", dtype=object)
+    elif kind == "list":
+        return a.tolist()
+    layout = draw(st.sampled_from(["C", "F", "strided", "reversed"]))
+    if a.ndim >= 1 and layout == "F":
+        a = np.asfortranarray(a)
+    elif a.ndim >= 1 and layout == "strided":
+        wide = np.repeat(a, 2, axis=-1)
+        a = wide[..., ::2]
+        assert a.ndim == 0 or not a.flags.c_contiguous or a.size <= 1
+    elif a.ndim >= 1 and layout == "reversed":
+        a = a[::-1]
+    return a
+
+
+def outcome(f):
+    """(result, None) or (None, exception), warnings silenced (scipy's ComplexWarning and the like)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            return f(), None
+        except Exception as e:  # noqa: BLE001 (the test inspects which)
+            return None, e
+
+
+def refused_cleanly(e):
+    assert isinstance(e, (ValueError, TypeError)), f"{type(e).__name__}: {e}"
+    assert str(e), f"{type(e).__name__} without a message"
+
+
+def tame(x):
+    """Whether x is an array of finite numbers of moderate size (where scipy's values are the reference)."""
+    try:
+        a = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        return False
+    return bool(np.all(np.isfinite(a)) and np.all((a == 0) | (np.abs(a) > 1e-6)) and np.all(np.abs(a) < 1e6))
+
+
+def arrays_of(result):
+    if isinstance(result, (QR, SR)):
+        return [result.as_quat()]
+    if isinstance(result, tuple):
+        return [np.asarray(r) for r in result if not isinstance(r, (QR, SR))]
+    return [np.asarray(result)]
+
+
+def check_beside_scipy(call, inputs, atol=1e-9, differs_on_purpose=()):
+    """call(Rotation class) on both: quatframe.scipy refuses cleanly or gives finite numbers, with
+    scipy's shape where scipy gives a result, and scipy's values on tame input; it refuses tame
+    input only where scipy does too (or for a reason of docs/python.md, `differs_on_purpose`);
+    the same call twice gives the same bits."""
+    ours, error = outcome(lambda: call(QR))
+    theirs, their_error = outcome(lambda: call(SR))
+    if error is not None:
+        refused_cleanly(error)
+        if any(reason in str(error) for reason in differs_on_purpose):
+            return
+        if all(tame(x) for x in inputs) and their_error is None:
+            assert not all(np.all(np.isfinite(a)) for a in arrays_of(theirs)), \
+                f"refused what scipy computes: {error}"
+        return
+    again, _ = outcome(lambda: call(QR))
+    for a, b in zip(arrays_of(ours), arrays_of(again)):
+        np.testing.assert_array_equal(a, b)  # nothing read from outside the input
+    for a in arrays_of(ours):
+        assert a.dtype != object and np.all(np.isfinite(a)), a
+    if isinstance(ours, QR):
+        q = np.atleast_2d(ours.as_quat())
+        np.testing.assert_allclose(np.linalg.norm(q, axis=-1), 1, atol=1e-12)
+    if their_error is not None:
+        return
+    assert isinstance(ours, QR) == isinstance(theirs, SR)
+    if isinstance(ours, QR):
+        assert ours.single == theirs.single
+    for a, b in zip(arrays_of(ours), arrays_of(theirs)):
+        assert a.shape == b.shape, (a.shape, b.shape)
+        if all(tame(x) for x in inputs) and np.all(np.isfinite(b)):
+            if isinstance(ours, QR):  # quaternions: equal up to sign
+                d = np.minimum(np.abs(a - b).max(axis=-1, initial=0), np.abs(a + b).max(axis=-1, initial=0))
+                assert np.all(d <= atol), d
+            else:
+                np.testing.assert_allclose(a, b, rtol=1e-9, atol=atol)
+
+
+def stack(R, n):
+    """n rotations (a single one for None) of the class R from the same numbers."""
+    q = np.random.default_rng(100 if n is None else n).normal(size=4 if n is None else (n, 4))
+    q /= np.linalg.norm(q, axis=-1, keepdims=True) if q.size else 1
+    return R.from_quat(q) if n != 0 else R.from_quat(np.empty((0, 4)))
+
+
+STACKS = st.sampled_from([None, 0, 1, 2, 3, 7])
+
+
+@PROPERTY
+@given(a=hostile(4))
+def test_from_quat_beside_scipy(a):
+    check_beside_scipy(lambda R: R.from_quat(a), [a])
+    check_beside_scipy(lambda R: R(a), [a])
+
+
+@PROPERTY
+@given(a=hostile(3), degrees=st.booleans())
+def test_from_rotvec_and_mrp_beside_scipy(a, degrees):
+    check_beside_scipy(lambda R: R.from_rotvec(a, degrees=degrees), [a])
+    check_beside_scipy(lambda R: R.from_mrp(a), [a])
+
+
+@PROPERTY
+@given(data=st.data(), seq=st.sampled_from(["z", "X", "xy", "YZ", "ZYX", "xyz", "zxz", "YXY"]),
+       degrees=st.booleans())
+def test_from_euler_beside_scipy(data, seq, degrees):
+    a = data.draw(hostile(len(seq)))
+    if len(seq) == 1 and data.draw(st.booleans()):
+        a = data.draw(st.one_of(TAME, st.sampled_from(EXTREMES)))  # a bare angle
+    check_beside_scipy(lambda R: R.from_euler(seq, a, degrees=degrees), [a])
+
+
+@st.composite
+def matrices(draw):
+    n = draw(st.sampled_from([None, 0, 1, 2, 5]))
+    m = SR.random(n, random_state=draw(st.integers(0, 9))).as_matrix() if n != 0 else np.empty((0, 3, 3))
+    change = draw(st.sampled_from(["none", "value", "shape", "layout", "float32", "list"]))
+    if change == "value" and m.size:
+        m = m.copy()
+        m.flat[draw(st.integers(0, m.size - 1))] = draw(st.sampled_from(EXTREMES))
+    elif change == "shape":
+        m = draw(st.sampled_from([np.eye(2), np.ones((2, 3, 4)), np.ones((3,)), np.ones((2, 2, 3, 3)), np.ones(())]))
+    elif change == "layout" and m.ndim == 3:
+        m = np.asfortranarray(m)[::-1]
+    elif change == "float32":
+        m = m.astype(np.float32)
+    elif change == "list":
+        return m.tolist()
+    return m
+
+
+@PROPERTY
+@given(m=matrices())
+def test_from_matrix_beside_scipy(m):
+    check_beside_scipy(lambda R: R.from_matrix(m), [m], atol=1e-6)
+
+
+@PROPERTY
+@given(n=STACKS, seq=st.sampled_from(["ZYX", "xyz", "zxz", "XYX"]), degrees=st.booleans())
+def test_representations_of_any_stack_beside_scipy(n, seq, degrees):
+    for call in (lambda R: stack(R, n).as_quat(), lambda R: stack(R, n).as_matrix(),
+                 lambda R: stack(R, n).as_rotvec(degrees=degrees), lambda R: stack(R, n).as_mrp(),
+                 lambda R: stack(R, n).as_euler(seq, degrees=degrees), lambda R: stack(R, n).magnitude(),
+                 lambda R: stack(R, n).inv(), lambda R: stack(R, n).mean(),
+                 lambda R: stack(R, n)[::-1], lambda R: stack(R, 3 if n is None else n).reduce()):
+        # (reduce() of a single rotation: scipy 1.10 returns a stack of one, the drop-in a single;
+        # the mean of no rotations: scipy 1.10 returns a rotation, the drop-in refuses)
+        check_beside_scipy(call, [], differs_on_purpose=("no rotations to average",))
+    if n is not None:
+        assert len(stack(QR, n)) == n
+    r = stack(QR, n)
+    expected = () if n is None else (n,)
+    assert r.as_matrix().shape == expected + (3, 3) and r.as_euler(seq).shape == expected + (3,)
+
+
+@PROPERTY
+@given(n=STACKS, a=hostile(3), inverse=st.booleans())
+def test_apply_beside_scipy(n, a, inverse):
+    check_beside_scipy(lambda R: stack(R, n).apply(a, inverse=inverse), [a])
+    ours, error = outcome(lambda: stack(QR, n).apply(a, inverse=inverse))
+    if error is None:  # scipy's shape rule, said once more: no leading axis only when both are single
+        rows = np.shape(a)[0] if np.ndim(a) == 2 else 1
+        if n is None and np.ndim(a) == 1:
+            assert ours.shape == (3,)
+        else:
+            assert ours.shape == (rows if n in (None, 1) else n, 3)
+
+
+@PROPERTY
+@given(n=STACKS, m=STACKS)
+def test_composition_beside_scipy(n, m):
+    check_beside_scipy(lambda R: stack(R, n) * stack(R, m), [])
+    ours, error = outcome(lambda: stack(QR, n) * stack(QR, m))
+    pairs = n == m or (n in (None, 1) and m not in (0,)) or (m in (None, 1) and n not in (0,))
+    assert (error is None) == pairs, (n, m, error)
+    if error is not None:
+        assert str(error).startswith(f"compose: {1 if n is None else n} rotation"), error
+
+
+@PROPERTY
+@given(n=st.sampled_from([1, 2, 3, 7]), w=hostile(1, extra_ndim=False))
+def test_mean_with_hostile_weights_beside_scipy(n, w):
+    weights = np.asarray(w).reshape(-1)[:n] if np.asarray(w).dtype != object or np.size(w) else w
+    check_beside_scipy(lambda R: stack(R, n).mean(weights), [weights], atol=1e-6,
+                       differs_on_purpose=("sum to 0", "not unique"))
+
+
+@PROPERTY
+@given(a=hostile(3), b=hostile(3), sensitivity=st.booleans())
+def test_align_vectors_beside_scipy(a, b, sensitivity):
+    def call(R):
+        return R.align_vectors(a, b, return_sensitivity=sensitivity)
+    ours, error = outcome(lambda: call(QR))
+    if error is not None:
+        refused_cleanly(error)
+        return
+    for x in arrays_of(ours):
+        assert np.all(np.isfinite(x)) or sensitivity, x  # an undetermined sensitivity is infinite, as scipy's
+    assert ours[0].single
+
+
+@PROPERTY
+@given(num=st.sampled_from([None, 0, 1, 3]), seed=st.integers(0, 5))
+def test_identity_random_concatenate_beside_scipy(num, seed):
+    check_beside_scipy(lambda R: R.identity(num), [])
+    check_beside_scipy(lambda R: R.random(num, random_state=seed), [], atol=1e-15)
+    parts = [n for n in (num, 2, None) if n != 0]
+    check_beside_scipy(lambda R: R.concatenate([stack(R, k) for k in parts]), [])
+    check_beside_scipy(lambda R: R.concatenate(stack(R, k) for k in parts), [])  # scipy refuses a generator
+
+
+@PROPERTY
+@given(times=hostile(1, extra_ndim=False), keys=st.sampled_from([2, 3, 5]))
+def test_slerp_and_spline_with_hostile_times(times, keys):
+    t = np.asarray(times, dtype=object).reshape(-1) if np.size(times) else np.asarray(times)
+    key_times = np.arange(keys, dtype=float)
+
+    def slerp(R):
+        return SSlerp if R is SR else QSlerp
+
+    def spline(R):
+        return SSpline if R is SR else QSpline
+
+    for call in (lambda R: slerp(R)(key_times, stack(R, keys))(t),
+                 lambda R: spline(R)(key_times, stack(R, keys))(t),
+                 lambda R: spline(R)(key_times, stack(R, keys))(t, 1)):
+        ours, error = outcome(lambda: call(QR))
+        if error is not None:
+            refused_cleanly(error)
+        else:
+            for a in arrays_of(ours):
+                assert np.all(np.isfinite(a)) and a.shape[:1] == np.shape(t)[:1]
+
+
+# ---------------------------------------------------------------- the native API
+
+def check_native(call, width_out=None):
+    """call() refuses cleanly, or gives finite numbers; a FrameRotation is unit and finite."""
+    result, error = outcome(call)
+    if error is not None:
+        refused_cleanly(error)
+        return None
+    if isinstance(result, qf.FrameRotation):
+        _finite_unit_native(np.atleast_2d(result.q_wxyz) if False else result if result.single is False else
+                            qf.FrameRotation._raw(np.atleast_2d(result.q_wxyz), result.to, result.from_))
+        again, _ = outcome(call)
+        np.testing.assert_array_equal(result.q_wxyz, again.q_wxyz)
+        return result
+    for a in arrays_of(result if not isinstance(result, tuple) else tuple(
+            x for x in result if not isinstance(x, (bool, qf.FrameRotation)) and x is not None)):
+        assert np.all(np.isfinite(a.astype(float))), a
+    return result
+
+
+def rows_of(a, width):
+    """What a (width,) or (N, width) input promises: (single, N), or None for another shape."""
+    try:
+        shape = np.shape(a)
+    except Exception:  # noqa: BLE001
+        return None
+    if shape == (width,):
+        return True, 1
+    if len(shape) == 2 and shape[1] == width:
+        return False, shape[0]
+    return None
+
+
+def native_stack(n, to="B", from_="A"):
+    q = np.random.default_rng(100 if n is None else n).normal(size=4 if n is None else (n, 4))
+    q /= np.linalg.norm(q, axis=-1, keepdims=True) if q.size else 1
+    return qf.FrameRotation(q, to=to, from_=from_)
+
+
+@PROPERTY
+@given(a=hostile(4), convention=st.sampled_from(qf.CONVENTIONS))
+def test_native_construction_from_quaternions(a, convention):
+    for call in (lambda: qf.FrameRotation(a, to="B", from_="A"),
+                 lambda: qf.FrameRotation.from_quaternion(a, convention=convention, to="B", from_="A")):
+        r = check_native(call)
+        promise = rows_of(a, 4)
+        if r is not None:
+            assert promise is not None and r.single == promise[0] and (r.single or len(r) == promise[1])
+
+
+@PROPERTY
+@given(a=hostile(3), seq=st.sampled_from(qf.EULER_SEQUENCES), frame=st.sampled_from(["intrinsic", "extrinsic"]))
+def test_native_construction_from_three_numbers(a, seq, frame):
+    for call in (lambda: qf.FrameRotation.from_rotvec(a, to="B", from_="A"),
+                 lambda: qf.FrameRotation.from_mrp(a, to="B", from_="A"),
+                 lambda: qf.FrameRotation.from_gibbs(a, to="B", from_="A"),
+                 lambda: qf.FrameRotation.from_euler(seq, a, frame=frame, to="B", from_="A"),
+                 lambda: qf.FrameRotation.from_axis_angle(a, 0.5, to="B", from_="A")):
+        r = check_native(call)
+        promise = rows_of(a, 3)
+        if r is not None:
+            assert promise is not None and r.single == promise[0] and (r.single or len(r) == promise[1])
+
+
+@PROPERTY
+@given(m=matrices())
+def test_native_construction_from_matrices(m):
+    r = check_native(lambda: qf.FrameRotation.from_matrix(m, to="B", from_="A"))
+    if r is not None:
+        assert r.single == (np.ndim(m) == 2)
+
+
+@PROPERTY
+@given(n=STACKS, a=hostile(3), angle=hostile(1, extra_ndim=False))
+def test_native_operations_with_hostile_vectors(n, a, angle):
+    r = native_stack(n)
+    for call in (lambda: r.apply(a), lambda: r.plus(a, frame="B"), lambda: r.plus(a, frame="A"),
+                 lambda: qf.FrameTransform(native_stack(None), a).apply_to_points(a),
+                 lambda: qf.so3.exp(a), lambda: qf.so3.hat(a), lambda: qf.so3.left_jacobian(a),
+                 lambda: qf.so3.right_jacobian_inverse(a),
+                 lambda: qf.FrameRotation.from_axis_angle([0, 0, 1], np.asarray(angle).reshape(-1)
+                                                          if np.asarray(angle).dtype != object else angle,
+                                                          to="B", from_="A")):
+        check_native(call)
+    out, error = outcome(lambda: r.apply(a))
+    promise = rows_of(a, 3)
+    if error is None:
+        assert promise is not None
+        single_v, rows = promise
+        n_r = 1 if n is None else n
+        assert out.shape == ((3,) if (n is None and single_v) else (rows if n_r == 1 else n_r, 3))
+    elif promise is not None and tame(a):
+        n_r = 1 if n is None else n
+        assert not (n_r == promise[1] or (n_r == 1) or (promise[1] == 1 and n_r > 0)), error
+
+
+@PROPERTY
+@given(n=STACKS, m=STACKS)
+def test_native_pairs_of_stacks(n, m):
+    a, b = native_stack(n), native_stack(m)
+    for call in (lambda: a.angle_to(b), lambda: a.minus(b, frame="B"), lambda: a * b.inverse(),
+                 lambda: qf.slerp(native_stack(None), native_stack(None), np.linspace(0, 1, 0 if n is None else n))):
+        check_native(call)
+    out, error = outcome(lambda: a * b.inverse())
+    pairs = n == m or (n in (None, 1) and m != 0) or (m in (None, 1) and n != 0)
+    assert (error is None) == pairs, (n, m, error)
+    if error is None:
+        assert out.single == (n is None and m is None)
+
+
+@PROPERTY
+@given(a=hostile(3), b=hostile(3), w=hostile(1, extra_ndim=False))
+def test_native_align_and_mean(a, b, w):
+    check_native(lambda: qf.align(a, b, A="A", B="B"))
+    check_native(lambda: qf.mean(native_stack(3), np.asarray(w).reshape(-1)[:3]
+                                 if np.asarray(w).dtype != object else w))
+
+
+@PROPERTY
+@given(n=STACKS, seq=st.sampled_from(qf.EULER_SEQUENCES))
+def test_native_representations_of_any_stack(n, seq):
+    r = native_stack(n)
+    expected = () if n is None else (n,)
+    assert r.as_matrix().shape == expected + (3, 3)
+    assert r.as_euler(seq, frame="intrinsic").angles.shape == expected + (3,)
+    assert r.as_rotvec().shape == r.as_mrp().shape == r.log(frame="A").shape == expected + (3,)
+    assert r.as_axis_angle()[0].shape == expected + (3,) and np.shape(r.magnitude()) == expected
+    for convention in qf.CONVENTIONS:
+        assert r.as_quaternion(convention=convention).shape == expected + (4,)
+    check_native(r.as_gibbs)
