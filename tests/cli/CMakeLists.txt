@@ -300,6 +300,81 @@ cli_test(gimbal_text_comment RC 0 OUT "  # gimbal lock: the middle angle is 0.00
 cli_test(exit_bad_data RC 1 ERR "^quatframe: value 3 'abc' is not a number\n$" ARGS convert --from quat --to quat 1 0 abc 0)
 cli_test(exit_bad_usage RC 2 ERR "^quatframe: unknown format 'quaternion' for --from" ARGS convert --from quaternion --to quat 1 0 0 0)
 cli_test(exit_missing_option RC 2 ERR "^quatframe: --to is required" ARGS convert --from quat 1 0 0 0)
+
+# ---- Issue 26: nothing crashes, nothing comes back silently wrong (each failed before) ----
+# A result that overflows is an error naming the line and the largest value, never inf or null.
+set(OVERFLOWS "a result overflows: its magnitude is beyond 1.8e308, the largest double; the values are finite but too large to compute with: the largest is value 1 \\(1e\\+308\\)")
+cli_test(overflow_compose RC 1 OUT "^$" ERR "^quatframe: ${OVERFLOWS}\n$"
+  ARGS compose --format xyz-quat -- 1e308 0 0 1 0 0 0 1e308 0 0 1 0 0 0)
+cli_test(overflow_compose_json RC 1 OUT "^$" ERR "^quatframe: ${OVERFLOWS}\n$"
+  ARGS compose --format xyz-quat --json -- 1e308 0 0 1 0 0 0 1e308 0 0 1 0 0 0)
+cli_test(overflow_stream RC 1 STDIN overflow.txt OUT "^0 0 0 1 0 0 0\n$" ERR "^quatframe: line 2: ${OVERFLOWS}\n$"
+  ARGS compose --format xyz-quat)
+cli_test(overflow_keep_going_json RC 1 STDIN overflow.txt
+  OUT "^\\{\"quat\":\\[1.0,0.0,0.0,0.0\\],\"translation\":\\[0.0,0.0,0.0\\]\\}\n\\{\"error\":\"line 2: a result overflows: [^\n]*\"\\}\n$"
+  ARGS compose --format xyz-quat --json --keep-going)
+cli_test(overflow_apply_points RC 1 OUT "^$" ERR "^quatframe: a result overflows: .* the largest is value 1 \\(1e\\+308\\)\n$"
+  ARGS apply --format xyz-quat --by 1e308,0,0,1,0,0,0 --carry b-to-a --points -- 1e308 0 0)
+cli_test(overflow_rates RC 1 STDIN rates_overflow.txt OUT "^$" ERR "^quatframe: a result overflows: " ARGS rates)
+# The library's non_finite from finite input (a rotation vector longer than the largest double) says so.
+cli_test(finite_too_large RC 1 ERR "^quatframe: the values are finite but too large to compute with: the largest is value 1 \\(1.5e\\+308\\)\n$"
+  ARGS convert --fast --from rotvec --to quat 1.5e308 1.5e308 0)
+# NaN, infinite and negative tolerances are usage errors, on every subcommand that takes one.
+cli_test(tolerance_nan RC 2 ERR "^quatframe: --tolerance: takes a finite number > 0, got 'nan'\n$" ARGS convert --from quat --to quat --tolerance nan 2 0 0 0)
+cli_test(tolerance_negative RC 2 ERR "^quatframe: --tolerance: takes a finite number > 0, got '-1'\n$" ARGS convert --from quat --to quat --tolerance -1 2 0 0 0)
+cli_test(tolerance_nan_mean RC 2 STDIN mean.txt ERR "^quatframe: --tolerance: takes a finite number > 0, got 'nan'\n$" ARGS mean --tolerance nan)
+cli_test(tolerance_nan_draw RC 2 OUT "^$" ERR "^quatframe: --tolerance: takes a finite number > 0, got 'nan'\n$" ARGS draw slerp --tolerance nan -- 1 0 0 0 2 0 0 0)
+cli_test(gimbal_tolerance_nan RC 2 ERR "^quatframe: --gimbal-tolerance: takes a finite number >= 0, got 'nan'\n$"
+  ARGS convert --from quat --to euler --seq zyx --intrinsic --gimbal-tolerance nan 0.5 -0.5 -0.5 0.5)
+# A line over --max-line-bytes (default 1 MiB) is an error naming it, read in bounded memory.
+set(TOO_LONG "is longer than 1048576 bytes \\(--max-line-bytes\\): not a line of numbers")
+add_test(NAME cli.line_too_long COMMAND sh -c
+  "head -c 2097152 /dev/zero | tr '\\000' ' ' | '${QF}' convert --from quat --to quat 2>&1; echo rc=$?")
+set_tests_properties(cli.line_too_long PROPERTIES PASS_REGULAR_EXPRESSION "^quatframe: line 1 ${TOO_LONG}\nrc=1\n$")
+add_test(NAME cli.line_too_long_third COMMAND sh -c
+  "{ printf '1 0 0 0\\n0 1 0 0\\n'; head -c 2097152 /dev/zero | tr '\\000' 1; } | '${QF}' convert --from quat --to quat --keep-going 2>&1; echo rc=$?")
+set_tests_properties(cli.line_too_long_third PROPERTIES PASS_REGULAR_EXPRESSION "^1 0 0 0\n0 1 0 0\nquatframe: line 3 ${TOO_LONG}\nrc=1\n$")
+add_test(NAME cli.dev_zero COMMAND sh -c "ulimit -v 1000000; timeout 20 '${QF}' convert --from quat --to quat < /dev/zero 2>&1; echo rc=$?")
+set_tests_properties(cli.dev_zero PROPERTIES PASS_REGULAR_EXPRESSION "^quatframe: line 1 ${TOO_LONG}\nrc=1\n$" TIMEOUT 30)
+add_test(NAME cli.nul_stream COMMAND sh -c "head -c 5000000 /dev/zero | '${QF}' mean 2>&1; echo rc=$?")
+set_tests_properties(cli.nul_stream PROPERTIES PASS_REGULAR_EXPRESSION "^quatframe: line 1 ${TOO_LONG}\nrc=1\n$")
+add_test(NAME cli.max_line_bytes_option COMMAND sh -c
+  "printf '1 0 0 0\\n1 0 0 0 # a comment\\n' | '${QF}' convert --from quat --to quat --max-line-bytes 7 2>&1; echo rc=$?")
+set_tests_properties(cli.max_line_bytes_option PROPERTIES PASS_REGULAR_EXPRESSION
+  "^1 0 0 0\nquatframe: line 2 is longer than 7 bytes \\(--max-line-bytes\\): not a line of numbers\nrc=1\n$")
+cli_test(max_line_bytes_zero RC 2 ERR "^quatframe: --max-line-bytes: " ARGS convert --from quat --to quat --max-line-bytes 0)
+# --columns: checked before anything is allocated, as usage errors.
+add_test(NAME cli.columns_huge_range COMMAND sh -c
+  "ulimit -v 2000000; '${QF}' convert --from quat --to quat --columns 1-4000000000 < /dev/null 2>&1; echo rc=$?")
+set_tests_properties(cli.columns_huge_range PROPERTIES PASS_REGULAR_EXPRESSION
+  "^quatframe: --columns '1-4000000000': field 4000000000 is beyond any line of at most 1048576 bytes \\(--max-line-bytes\\) \\(give 1-based fields as in cut -f: 2,3,4,5 or 2-5\\)\nrc=2\n$")
+cli_test(columns_too_many RC 2 ERR "^quatframe: --columns '1-65': 65 fields picked, at most 64 may be" ARGS convert --from quat --to quat --columns 1-65)
+cli_test(columns_reversed RC 2 ERR "^quatframe: --columns '5-2': the range '5-2' goes down; write 2-5 " ARGS convert --from quat --to quat --columns 5-2)
+cli_test(columns_negative RC 2 ERR "^quatframe: --columns '-3': '-3': fields count from 1, and a range needs both ends" ARGS convert --from quat --to quat --columns=-3)
+cli_test(columns_zero RC 2 ERR "^quatframe: --columns '0-3': fields count from 1 " ARGS convert --from quat --to quat --columns 0-3)
+# Control characters, NUL and invalid UTF-8 from the input or the command line are escaped in
+# every message (cat -v would show a raw one as ^[ or ^@).
+function(cli_stderr_test name stdin args regex)
+  set(err ${CMAKE_CURRENT_BINARY_DIR}/${name}.err)
+  add_test(NAME cli.${name} COMMAND sh -c "printf '${stdin}' | '${QF}' ${args} 2>'${err}'; echo rc=$?; cat -v '${err}'")
+  set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+cli_stderr_test(escape_in_message "1 0 \\033[31mred 0\\n" "convert --from quat --to quat"
+  "^rc=1\nquatframe: line 1: value 3 '\\\\x1b\\[31mred' is not a number\n$")
+cli_stderr_test(nul_in_message "1 0 a\\000b 0\\n" "convert --from quat --to quat"
+  "^rc=1\nquatframe: line 1: value 3 'a\\\\0b' is not a number\n$")
+cli_stderr_test(escape_in_argument "" "convert --from \"$(printf 'q\\033]0;x\\007')\" --to quat 1 0 0 0"
+  "^rc=2\nquatframe: unknown format 'q\\\\x1b]0;x\\\\x07' for --from: use ")
+cli_stderr_test(escape_cli11_message "" "convert --from quat --to quat \"--bogus$(printf '\\033')\""
+  "^rc=2\nquatframe: [^\n]*--bogus\\\\x1b")
+add_test(NAME cli.invalid_utf8_keep_going_json COMMAND sh -c
+  "printf '1 0 \\377 0\\n' | '${QF}' convert --from quat --to quat --keep-going --json 2>/dev/null; echo rc=$?")
+set_tests_properties(cli.invalid_utf8_keep_going_json PROPERTIES PASS_REGULAR_EXPRESSION
+  "^\\{\"error\":\"line 1: value 3 '\\\\\\\\xff' is not a number\"\\}\nrc=1\n$")
+# The not-unit hint names only options the subcommand has: frames and draw tree have neither.
+cli_test(frames_no_hint RC 1 ERR "bad_quat.toml:4: frames.B.quat: quaternion norm is [0-9.]+, not 1 \\(tolerance [^)]*\\)\n$" ARGS frames ${DATA}/bad_quat.toml)
+cli_test(draw_tree_no_hint RC 1 ERR "bad_quat.toml:4: frames.B.quat: quaternion norm is [0-9.]+, not 1 \\(tolerance [^)]*\\)\n$" ARGS draw tree ${DATA}/bad_quat.toml)
+cli_test(draw_slerp_hint RC 1 ERR "; --tolerance sets how far from 1 a norm may be, --normalize accepts any non-zero value\n$" ARGS draw slerp -- 1 0 0 0 2 0 0 0)
 cli_test(unknown_command RC 2 ERR "^quatframe: unknown command 'cnvert': use one of example, convert," ARGS cnvert --from quat)
 
 # ---- Input hygiene ----

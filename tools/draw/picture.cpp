@@ -82,6 +82,10 @@ Point Panel::at(const Vec3& p) const {
 }
 
 std::string fixed(double v) {
+  // Every coordinate and number of the SVG passes here: "nan" or "inf" in it is an error instead.
+  if (!std::isfinite(v)) {
+    throw std::invalid_argument("a coordinate of the picture is not finite: the input's values are too large to draw");
+  }
   std::string s = fmt::format("{:.2f}", v);
   if (s == "-0.00") s = "0.00";
   return s;

@@ -135,7 +135,8 @@ class Picture {
 [[nodiscard]] std::vector<std::pair<std::string, std::string>> panel_attributes(const std::string& id,
                                                                                 const Panel& panel);
 
-/// Two decimals, "-0.00" written "0.00": the picture's one number format.
+/// Two decimals, "-0.00" written "0.00": the picture's one number format. Not finite:
+/// std::invalid_argument (a picture never holds "nan" or "inf").
 [[nodiscard]] std::string fixed(double v);
 
 }  // namespace quatframe::draw

@@ -12,6 +12,7 @@ namespace {
 struct AlignArgs {
   RotationOptions rotation;
   bool json = false;
+  std::size_t max_line_bytes = kDefaultMaxLineBytes;
 };
 
 void run(const AlignArgs& a) {
@@ -22,7 +23,7 @@ void run(const AlignArgs& a) {
   std::vector<V> va, vb;
   std::vector<Real> weights;
   std::ios::sync_with_stdio(false);
-  for_each_numbers_line(std::cin, [&](const std::vector<Real>& n) {
+  for_each_numbers_line(std::cin, a.max_line_bytes, [&](const std::vector<Real>& n) {
     if (n.size() != 6 && n.size() != 7) {
       throw InputError(
           fmt::format("expected 6 numbers (xA yA zA xB yB zB) or 7 (xA yA zA xB yB zB weight), got {}", n.size()));
@@ -82,6 +83,7 @@ void register_align(CLI::App& app) {
   cmd->add_flag("--json", args->json,
                 "Print {\"quat\": [...], \"rssd\", \"unique\", \"count\", \"covariance\"} (covariance of the error in "
                 "B coordinates for weights 1/σ², or null)");
+  add_max_line_option(cmd, args->max_line_bytes);
   cmd->callback([args] { run(*args); });
 }
 

@@ -28,7 +28,7 @@ void run(const ApplyArgs& a) {
   try {
     pose = read_pose<Real>(in, a.rotation.numeric, rv.data(), rv.size());
   } catch (const std::exception& e) {
-    throw InputError(fmt::format("--by: {}", e.what()));
+    throw InputError(fmt::format("--by: {}", failure_message(e, rv)));
   }
   const bool to_b = a.carry == "a-to-b";
   const Quaternion<Real> q = to_b ? pose.q_A_B : pose.q_A_B.conjugate();

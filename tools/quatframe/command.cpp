@@ -16,8 +16,45 @@ int& exit_status() {
 void report_bad_lines(std::size_t bad) {
   if (bad == 0) return;
   standard_output().flush();
-  std::fprintf(stderr, "quatframe: %zu bad line%s\n", bad, bad == 1 ? "" : "s");
+  print_error(fmt::format("{} bad line{}", bad, bad == 1 ? "" : "s"));
   exit_status() = 1;
+}
+
+std::string error_hint(ErrorCode code, const CLI::App& cmd) {
+  std::vector<std::string> hints;
+  const auto has = [&](const char* option) { return cmd.get_option_no_throw(option) != nullptr; };
+  if (code == ErrorCode::not_unit) {
+    if (has("--tolerance")) hints.emplace_back("--tolerance sets how far from 1 a norm may be");
+    if (has("--normalize")) hints.emplace_back("--normalize accepts any non-zero value");
+  }
+  std::string out;
+  for (const std::string& h : hints) out += (out.empty() ? "; " : ", ") + h;
+  return out;
+}
+
+CLI::Validator tolerance_validator(bool zero_allowed) {
+  return CLI::Validator(
+      [zero_allowed](std::string& text) -> std::string {
+        const char* want = zero_allowed ? "a finite number >= 0" : "a finite number > 0";
+        std::vector<Real> v;
+        try {
+          v = parse_numbers(std::vector<std::string>{text});
+        } catch (const InputError&) {
+        }
+        if (v.size() != 1 || (zero_allowed ? !(v[0] >= 0) : !(v[0] > 0))) {
+          return fmt::format("takes {}, got {}", want, quote_word(text));
+        }
+        return std::string();
+      },
+      zero_allowed ? "NUMBER >= 0" : "NUMBER > 0");
+}
+
+void add_max_line_option(CLI::App* app, std::size_t& max_line_bytes) {
+  app->add_option("--max-line-bytes", max_line_bytes,
+                  fmt::format("The longest input line accepted, in bytes (default {} = 1 MiB, at most {}); a longer "
+                              "line stops the run with an error, even with --keep-going",
+                              kDefaultMaxLineBytes, kMostMaxLineBytes))
+      ->check(CLI::Range(std::size_t(1), kMostMaxLineBytes));
 }
 
 void run_records(const std::vector<std::string>& values, const StreamOptions& options,
@@ -28,8 +65,14 @@ void run_records(const std::vector<std::string>& values, const StreamOptions& op
       throw UsageError("--columns and --header read standard input: give no values");
     }
     Record r;
-    record_of(command_line_numbers(values), r);
-    write_record_line(out, options, r);
+    const std::vector<Real> numbers = command_line_numbers(values);
+    try {
+      record_of(numbers, r);
+      write_record_line(out, options, r);
+    } catch (const std::exception& e) {
+      if (!is_overflow(e)) throw;
+      throw InputError(failure_message(e, numbers));
+    }
     return;
   }
   std::ios::sync_with_stdio(false);
@@ -79,7 +122,7 @@ void add_rotation_options(CLI::App* app, RotationOptions& o, bool convert) {
   app->add_option("--tolerance", o.numeric.tolerance,
                   "How far from unit norm / orthonormal an input may be (default 1e-6); inputs inside it are "
                   "normalised")
-      ->check(CLI::PositiveNumber);
+      ->check(tolerance_validator(false));
   app->add_flag("--normalize", o.numeric.normalize,
                 "Accept any non-zero quaternion or axis and normalise it (as scipy does), instead of requiring unit "
                 "norm to --tolerance");
@@ -90,7 +133,7 @@ void add_rotation_options(CLI::App* app, RotationOptions& o, bool convert) {
   app->add_option("--gimbal-tolerance", o.numeric.gimbal_tolerance,
                   "Report a gimbal lock when the middle Euler angle is this close (radians) to its singular value "
                   "(default 1e-7, scipy's); it changes no angle")
-      ->check(CLI::NonNegativeNumber);
+      ->check(tolerance_validator(true));
   app->add_flag("--fast", o.numeric.fast,
                 "Compute in double instead of long double: several times the throughput, results within a few ulps "
                 "instead of correctly rounded in most cases");
@@ -158,18 +201,20 @@ void add_stream_options(CLI::App* app, StreamArgs& s) {
   app->add_option("--delimiter", s.delimiter,
                   "Write fields separated by this (comma, tab, space, semicolon, pipe); with --columns the default is "
                   "the input's");
+  add_max_line_option(app, s.max_line_bytes);
 }
 
 StreamOptions StreamArgs::resolve() const {
   StreamOptions o;
   try {
-    if (!columns.empty()) o.columns = parse_columns(columns);
+    if (!columns.empty()) o.columns = parse_columns(columns, max_line_bytes);
     if (!delimiter.empty()) o.delimiter = parse_delimiter(delimiter);
   } catch (const InputError& e) {
     throw UsageError(e.what());
   }
   o.keep_going = keep_going;
   o.header = header;
+  o.max_line_bytes = max_line_bytes;
   if (json && !delimiter.empty()) throw UsageError("--json does not go with --delimiter");
   o.mode = json ? Mode::json : (!o.columns.empty() || o.delimiter != 0) ? Mode::delimited : Mode::text;
   return o;

@@ -34,6 +34,19 @@ void register_draw(CLI::App& app);
 /// The exit status a callback asks for (1 after bad lines with --keep-going).
 int& exit_status();
 
+/// What to add to the library's message of an error `code` met by subcommand `cmd`: options of
+/// `cmd` that would change the outcome, and only those it has ("; --tolerance sets how far from 1
+/// a norm may be, --normalize accepts any non-zero value" for not_unit), or "".
+std::string error_hint(ErrorCode code, const CLI::App& cmd);
+
+/// Registers --tolerance (a finite number > 0) and --gimbal-tolerance (finite, >= 0) style
+/// options: one validator for every subcommand that takes one; NaN, infinities and negative
+/// numbers are usage errors naming the option.
+CLI::Validator tolerance_validator(bool zero_allowed);
+
+/// Registers --max-line-bytes N (default 1 MiB, at most 1 GiB) on a subcommand that reads lines.
+void add_max_line_option(CLI::App* app, std::size_t& max_line_bytes);
+
 /// The options that say how a rotation is written, for one or both sides.
 struct RotationOptions {
   std::string from = "quat", to;  // formats (convert: --from/--to; others: --format/--to)
@@ -53,10 +66,11 @@ struct RotationOptions {
 void add_rotation_options(CLI::App* app, RotationOptions& o, bool convert);
 
 /// The options of a command that streams lines: --json, --keep-going, --columns, --header,
-/// --delimiter.
+/// --delimiter, --max-line-bytes.
 struct StreamArgs {
   bool json = false, keep_going = false, header = false;
   std::string columns, delimiter;
+  std::size_t max_line_bytes = kDefaultMaxLineBytes;
   StreamOptions resolve() const;  // throws UsageError
 };
 void add_stream_options(CLI::App* app, StreamArgs& s);

@@ -36,7 +36,7 @@ void run(const ComposeArgs& a) {
     try {
       return read_pose<Real>(in, n, v.data(), v.size());
     } catch (const std::exception& e) {
-      throw InputError(fmt::format("{}: {}", option, e.what()));
+      throw InputError(fmt::format("{}: {}", option, failure_message(e, v)));
     }
   };
   if (!a.first.empty()) fixed = fixed_of(a.first, "--first");

@@ -47,11 +47,13 @@ bool ends_with(const std::string& s, const std::string& tail) {
 /// Writes the picture where -o says; a failed open or write is an error naming the file.
 void emit(const DrawArgs& a, const draw::Picture& picture) {
   const bool png = ends_with(a.output, ".png") || ends_with(a.output, ".PNG");
+  // Written first for PNG too: draw::fixed refuses a coordinate that is not finite, before cairo sees it.
+  std::string svg = picture.svg();
   if (a.output.empty()) {
-    standard_output().write(picture.svg());
+    standard_output().write(svg);
     return;
   }
-  const std::string bytes = png ? draw::png_bytes(picture) : picture.svg();
+  const std::string bytes = png ? draw::png_bytes(picture) : std::move(svg);
   std::ofstream file(a.output, std::ios::binary | std::ios::trunc);
   if (!file) throw OutputError(fmt::format("cannot write {}: {}", a.output, std::strerror(errno)));
   file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -237,6 +239,7 @@ struct PathArgs {
   std::string axis = "x";
   std::vector<std::string> values;
   std::string file;
+  std::size_t max_line_bytes = kDefaultMaxLineBytes;
 };
 
 int body_axis(const std::string& axis) {
@@ -263,8 +266,14 @@ void run_slerp(const PathArgs& a) {
     throw InputError(fmt::format("draw slerp takes two rotations, {} numbers ({} each: {}), got {}", 2 * k, k,
                                  value_names(in), v.size()));
   }
-  const Quaternion<Real> q1 = read_pose<Real>(in, a.rotation.numeric, v.data(), k).q_A_B;
-  const Quaternion<Real> q2 = read_pose<Real>(in, a.rotation.numeric, v.data() + k, k).q_A_B;
+  Quaternion<Real> q1, q2;
+  try {
+    q1 = read_pose<Real>(in, a.rotation.numeric, v.data(), k).q_A_B;
+    q2 = read_pose<Real>(in, a.rotation.numeric, v.data() + k, k).q_A_B;
+  } catch (const std::exception& e) {
+    if (!is_overflow(e)) throw;
+    throw InputError(failure_message(e, v));
+  }
   std::vector<draw::Vec3> path;
   for (int s = 0; s <= 200; ++s) path.push_back(axis_in_A(slerp(q1, q2, Real(s) / 200), axis));
   const Real angle = angular_distance(q1, q2);
@@ -289,7 +298,7 @@ void run_spline(const PathArgs& a) {
     if (!file) throw InputError(fmt::format("cannot read {}: {}", a.file, std::strerror(errno)));
   }
   std::istream& input = a.file.empty() ? std::cin : file;
-  for_each_numbers_line(input, [&](const std::vector<Real>& v) {
+  for_each_numbers_line(input, a.max_line_bytes, [&](const std::vector<Real>& v) {
     if (v.size() != k + 1) {
       throw InputError(fmt::format("expected {} numbers (a time and {}), got {}", k + 1, value_names(in), v.size()));
     }
@@ -374,6 +383,7 @@ void register_draw(CLI::App& app) {
   spline_cmd->add_option("--axis", sp->axis, "The body axis of B to follow: x (default), y or z");
   spline_cmd->add_option("file", sp->file, "Lines of a time and a rotation (default: standard input)");
   add_output_options(spline_cmd, sp->out, true);
+  add_max_line_option(spline_cmd, sp->max_line_bytes);
   spline_cmd->callback([sp] { run_spline(*sp); });
 }
 

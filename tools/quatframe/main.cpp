@@ -18,8 +18,18 @@ int fail(int code, const std::string& message) {
   } catch (const std::exception&) {
     // The error being reported comes first; the exit code is non-zero either way.
   }
-  std::fprintf(stderr, "quatframe: %s\n", message.c_str());
+  quatframe::tool::print_error(message);  // escapes what came from the input or the command line
   return code;
+}
+
+/// The subcommand that ran (the deepest one parsed: draw slerp, not draw).
+const CLI::App* ran(const CLI::App& app) {
+  const CLI::App* at = &app;
+  for (;;) {
+    const std::vector<CLI::App*> parsed = at->get_subcommands();
+    if (parsed.empty()) return at;
+    at = parsed.front();
+  }
 }
 
 /// Help and version go to std::cout through CLI11: their write is checked too.
@@ -86,11 +96,7 @@ int main(int argc, char** argv) {
   } catch (const OutputError& e) {
     return fail(1, e.what());
   } catch (const quatframe::Error& e) {
-    std::string message = e.what();
-    if (e.code() == quatframe::ErrorCode::not_unit) {
-      message += "; --tolerance sets how far from 1 a norm may be, --normalize accepts any non-zero value";
-    }
-    return fail(1, message);
+    return fail(1, e.what() + error_hint(e.code(), *ran(app)));
   } catch (const std::exception& e) {
     return fail(1, e.what());
   }

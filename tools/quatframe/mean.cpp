@@ -13,6 +13,7 @@ struct MeanArgs {
   RotationOptions rotation;
   bool json = false;
   bool geodesic = false;
+  std::size_t max_line_bytes = kDefaultMaxLineBytes;
 };
 
 void run(const MeanArgs& a) {
@@ -26,7 +27,7 @@ void run(const MeanArgs& a) {
   std::vector<Q> all;
   std::vector<Real> weights;
   std::ios::sync_with_stdio(false);
-  for_each_numbers_line(std::cin, [&](const std::vector<Real>& v) {
+  for_each_numbers_line(std::cin, a.max_line_bytes, [&](const std::vector<Real>& v) {
     if (v.size() != k && v.size() != k + 1) {
       throw InputError(fmt::format("expected {} numbers ({}) or {} (with a weight), got {}", k, value_names(in), k + 1,
                                    v.size()));
@@ -81,6 +82,7 @@ void register_mean(CLI::App& app) {
   add_rotation_options(cmd, args->rotation, false);
   cmd->add_flag("--json", args->json, "Print {\"quat\": [...], \"method\", \"count\", \"total_weight\"}");
   cmd->add_flag("--geodesic", args->geodesic, "The geodesic (Karcher) mean instead of the chordal one");
+  add_max_line_option(cmd, args->max_line_bytes);
   cmd->callback([args] { run(*args); });
 }
 

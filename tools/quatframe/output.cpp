@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include <quatframe/error.hpp>
+
 namespace quatframe::tool {
 namespace {
 
@@ -27,6 +29,11 @@ void Output::finish() {
   closed_ = true;
   errno = 0;
   if (std::fclose(stream_) != 0) failed(errno);
+}
+
+void print_error(std::string_view message) {
+  const std::string line = "quatframe: " + ::quatframe::detail::printable(message) + "\n";
+  (void)std::fwrite(line.data(), 1, line.size(), stderr);  // nowhere left to report a failure
 }
 
 Output& standard_output() {

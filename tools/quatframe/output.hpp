@@ -50,4 +50,9 @@ class Output {
 /// The tool's standard output (one per process).
 Output& standard_output();
 
+/// The one place an error message is printed: "quatframe: MESSAGE\n" on standard error, the
+/// message made printable first (quatframe::detail::printable: control characters, NUL and
+/// invalid UTF-8 escaped as \x1b, \0 …), so that no input byte reaches the terminal raw.
+void print_error(std::string_view message);
+
 }  // namespace quatframe::tool

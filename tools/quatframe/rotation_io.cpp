@@ -40,6 +40,12 @@ Quaternion<T> read_quaternion(const Convention& c, const Numeric& o, const T* v)
     check_unit_quaternion(written, T(o.tolerance));
   }
   const Quaternion<T> q = written.normalized();
+  // Finite numbers whose norm overflows T must not come out as (0, 0, 0, 0) or NaN: an error
+  // (failure_message says the values are finite but too large).
+  using std::abs;
+  if (!(abs(q.squared_norm() - T(1)) <= T(1e-6))) {
+    throw Error(ErrorCode::non_finite, "quaternion's norm overflows: it cannot be normalised");
+  }
   return c.active || c.jpl ? frame_from_active(q) : q;
 }
 
@@ -292,7 +298,9 @@ Pose<T> read_pose(const Side& s, const Numeric& o, const Real* values, std::size
     }
     case Format::axis_angle: {
       V axis(v[0], v[1], v[2]);
-      if (o.normalize && axis.norm() > T(0)) axis.normalize();
+      // Scaled by the largest component first: (1e308, 1e308, 0) has a norm beyond double.
+      const T largest = axis.cwiseAbs().maxCoeff();
+      if (o.normalize && largest > T(0)) axis = V(axis / largest).normalized();
       p.q_A_B = quaternion_from_axis_angle(axis, to_radians(o, v[3]), T(o.tolerance));
       return p;
     }

@@ -58,6 +58,7 @@ struct RatesArgs {
   RotationOptions rotation;
   std::string in_frame = "B";
   bool json = false;
+  std::size_t max_line_bytes = kDefaultMaxLineBytes;
 };
 
 void run_rates(const RatesArgs& a) {
@@ -73,7 +74,7 @@ void run_rates(const RatesArgs& a) {
   std::vector<Real> times;
   std::vector<Quaternion<Real>> qs;
   std::ios::sync_with_stdio(false);
-  for_each_numbers_line(std::cin, [&](const std::vector<Real>& v) {
+  for_each_numbers_line(std::cin, a.max_line_bytes, [&](const std::vector<Real>& v) {
     if (v.size() != k + 1) {
       throw InputError(fmt::format("expected {} numbers (a time and {}), got {}", k + 1, value_names(in), v.size()));
     }
@@ -137,6 +138,7 @@ void register_series(CLI::App& app) {
   add_rotation_options(rates, r->rotation, false);
   rates->add_option("--in", r->in_frame, "Frame the rates are written in: B (the moving frame, default) or A");
   rates->add_flag("--json", r->json, "One JSON object per sample");
+  add_max_line_option(rates, r->max_line_bytes);
   rates->callback([r] { run_rates(*r); });
 }
 

@@ -57,8 +57,15 @@ void run(const SlerpArgs& a) {
     if (a.t.empty()) throw UsageError("--t is required with rotations on the command line (one or more fractions)");
     for (Real t : a.t) {
       Record r;
-      at(v.data(), t, r);
-      write_record_line(o, so, r);
+      try {
+        at(v.data(), t, r);
+        write_record_line(o, so, r);
+      } catch (const std::exception& e) {
+        if (!is_overflow(e)) throw;
+        std::vector<Real> numbers = v;
+        numbers.push_back(t);
+        throw InputError(failure_message(e, numbers));
+      }
     }
     return;
   }

@@ -7,17 +7,29 @@
 #include <string_view>
 
 #include <fmt/format.h>
+#include <quatframe/error.hpp>
 
 namespace quatframe::tool {
 
-bool LineReader::next(std::string& line) {
-  if (!std::getline(in_, line)) {
-    if (in_.bad()) throw InputError("reading standard input failed");
-    return false;
+LineReader::LineReader(std::istream& in, std::size_t max_bytes)
+    : in_(in), max_(max_bytes), buffer_(new char[max_bytes + 1]) {}
+
+bool LineReader::next(std::string_view& line) {
+  // getline stores at most max_ bytes; a line with more sets failbit there, before the '\n' and
+  // before the end of the input, and nothing more of it is read.
+  in_.getline(buffer_.get(), static_cast<std::streamsize>(max_ + 1));
+  if (in_.bad()) throw InputError("reading standard input failed");
+  const auto got = static_cast<std::size_t>(in_.gcount());
+  if (in_.fail()) {
+    if (got == 0 && in_.eof()) return false;
+    throw InputError(fmt::format("line {} is longer than {} bytes (--max-line-bytes): not a line of numbers",
+                                 number_ + 1, max_));
   }
+  // Without eof the '\n' was read (and counted by gcount); with it, the last line had none.
+  line = std::string_view(buffer_.get(), in_.eof() ? got : got - 1);
   ++number_;
-  if (number_ == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
-  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (number_ == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   return true;
 }
 
@@ -91,8 +103,8 @@ void replace_columns(const std::vector<std::string>& in, const std::vector<std::
 
 std::size_t stream_records(std::istream& in, Output& out, const StreamOptions& o,
                            const std::vector<std::string>& names, const RecordFn& record_of) {
-  LineReader reader(in);
-  std::string line;
+  LineReader reader(in, o.max_line_bytes);
+  std::string_view line;
   std::vector<Real> numbers;
   std::vector<std::string> fields, result_fields, out_fields, header_names;
   Record record;
@@ -140,6 +152,7 @@ std::size_t stream_records(std::istream& in, Output& out, const StreamOptions& o
         text += line;
       } else {
         record.clear();
+        numbers.clear();
         if (!columns) {
           parse_numbers_into(line, numbers);
           record_of(numbers, record);
@@ -183,14 +196,16 @@ std::size_t stream_records(std::istream& in, Output& out, const StreamOptions& o
       }
     } catch (const std::exception& e) {
       text.resize(line_start);  // drop whatever the bad line had begun to write
-      const std::string message = "line " + std::to_string(reader.line_number()) + ": " + e.what();
+      // Printable here too: the marker line goes to standard output (and must be valid JSON).
+      const std::string message = ::quatframe::detail::printable(
+          "line " + std::to_string(reader.line_number()) + ": " + failure_message(e, numbers));
       if (!o.keep_going) {
         out.flush();
         throw InputError(message);
       }
       ++bad_lines;
       text += o.mode == Mode::json ? nlohmann::json{{"error", message}}.dump() : "# error: " + message;
-      std::fprintf(stderr, "quatframe: %s\n", message.c_str());
+      print_error(message);
     }
     text += '\n';
     out.line_done();
@@ -205,16 +220,22 @@ void write_record_line(Output& out, const StreamOptions& o, const Record& record
   out.line_done();
 }
 
-std::vector<std::size_t> parse_columns(const std::string& list) {
+std::vector<std::size_t> parse_columns(const std::string& list, std::size_t most_field) {
   std::vector<std::size_t> out;
   const auto bad = [&](const std::string& why) {
     return InputError("--columns " + quote_word(list) + ": " + why + " (give 1-based fields as in cut -f: 2,3,4,5 or 2-5)");
   };
+  // A line of at most most_field bytes has at most most_field + 1 fields (all empty).
+  const std::size_t last_field = most_field + 1;
   const auto read = [&](std::string_view s) {
     std::size_t v = 0;
     const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || ec != std::errc() || p != s.data() + s.size()) throw bad(quote_word(s) + " is not a field number");
+    if (!s.empty() && ec == std::errc::result_out_of_range && p == s.data() + s.size()) v = last_field + 1;
+    else if (s.empty() || ec != std::errc() || p != s.data() + s.size()) throw bad(quote_word(s) + " is not a field number");
     if (v == 0) throw bad("fields count from 1");
+    if (v > last_field) {
+      throw bad(fmt::format("field {} is beyond any line of at most {} bytes (--max-line-bytes)", s, most_field));
+    }
     return v;
   };
   std::string_view rest(list);
@@ -222,12 +243,20 @@ std::vector<std::size_t> parse_columns(const std::string& list) {
     const std::size_t comma = rest.find(',');
     const std::string_view item = rest.substr(0, comma);
     const std::size_t dash = item.find('-');
+    if (dash == 0) throw bad(quote_word(item) + ": fields count from 1, and a range needs both ends");
     if (dash == std::string_view::npos) {
       out.push_back(read(item));
     } else {
       const std::size_t a = read(item.substr(0, dash)), b = read(item.substr(dash + 1));
-      if (b < a) throw bad("a range must go up");
+      if (b < a) throw bad(fmt::format("the range {} goes down; write {}-{}", quote_word(item), b, a));
+      if (b - a >= kMostColumns || out.size() + (b - a + 1) > kMostColumns) {
+        throw bad(fmt::format("{} fields picked, at most {} may be (no command reads more numbers from a line)",
+                              out.size() + (b - a + 1), kMostColumns));
+      }
       for (std::size_t i = a; i <= b; ++i) out.push_back(i);
+    }
+    if (out.size() > kMostColumns) {
+      throw bad(fmt::format("more than {} fields picked (no command reads more numbers from a line)", kMostColumns));
     }
     if (comma == std::string_view::npos) break;
     rest.remove_prefix(comma + 1);
@@ -236,6 +265,14 @@ std::vector<std::size_t> parse_columns(const std::string& list) {
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) throw bad("a field is named twice");
   return out;
+}
+
+std::string failure_message(const std::exception& e, const std::vector<Real>& numbers) {
+  if (!is_overflow(e)) return e.what();
+  // The tool reads only finite numbers: what is not finite overflowed from finite input. The
+  // library's "contains NaN or infinity" would say otherwise, so its message is replaced.
+  if (dynamic_cast<const NonFiniteResult*>(&e) == nullptr) return largest_value_note(numbers);
+  return std::string(e.what()) + "; " + largest_value_note(numbers);
 }
 
 char parse_delimiter(const std::string& name) {

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <quatframe/detail/scalar.hpp>  // shortest_chars, QUATFRAME_NO_FLOAT_CHARCONV
+#include <quatframe/error.hpp>          // detail::printable
 
 namespace quatframe::tool {
 namespace {
@@ -119,6 +120,22 @@ std::vector<Real> parse_numbers(const std::vector<std::string>& words) {
   return out;
 }
 
+bool is_overflow(const std::exception& e) {
+  if (dynamic_cast<const NonFiniteResult*>(&e) != nullptr) return true;
+  const auto* error = dynamic_cast<const Error*>(&e);
+  return error != nullptr && error->code() == ErrorCode::non_finite;
+}
+
+std::string largest_value_note(const std::vector<Real>& values) {
+  if (values.empty()) return "the values are finite but a computation with them overflows";
+  std::size_t largest = 0;
+  for (std::size_t i = 1; i < values.size(); ++i) {
+    if (std::abs(values[i]) > std::abs(values[largest])) largest = i;
+  }
+  return fmt::format("the values are finite but too large to compute with: the largest is value {} ({})", largest + 1,
+                     number(values[largest]));
+}
+
 bool is_blank_or_comment(std::string_view line) {
   for (char c : line) {
     if (c == '#') return true;
@@ -127,7 +144,16 @@ bool is_blank_or_comment(std::string_view line) {
   return true;
 }
 
+namespace {
+/// Out of line: the check in write_number and json_number costs one comparison on the hot path.
+[[noreturn]] __attribute__((noinline, cold)) void not_finite(double v) {
+  if (std::isnan(v)) throw NonFiniteResult("a result is not a number (NaN): the computation overflowed");
+  throw NonFiniteResult("a result overflows: its magnitude is beyond 1.8e308, the largest double");
+}
+}  // namespace
+
 char* write_number(char* first, char* last, double v) {
+  if (!std::isfinite(v)) not_finite(v);
   if (v == 0) v = 0;  // no "-0"
   return ::quatframe::detail::shortest_chars(first, last, v);
 }
@@ -139,11 +165,11 @@ void append_number(std::string& out, Real v) {
 
 std::string quote_word(std::string_view word) {
   constexpr std::size_t shown = 40;
-  if (word.size() <= shown) return "'" + std::string(word) + "'";
+  if (word.size() <= shown) return "'" + ::quatframe::detail::printable(word) + "'";
   // Cut at a UTF-8 character boundary.
   std::size_t cut = shown;
   while (cut > 0 && (static_cast<unsigned char>(word[cut]) & 0xC0) == 0x80) --cut;
-  return "'" + std::string(word.substr(0, cut)) + "…' (" + std::to_string(word.size()) + " bytes)";
+  return "'" + ::quatframe::detail::printable(word.substr(0, cut)) + "…' (" + std::to_string(word.size()) + " bytes)";
 }
 
 std::string number(Real v) {
@@ -181,6 +207,7 @@ std::string exact_form(double v) {
 
 double json_number(Real v) {
   const double d = static_cast<double>(v);
+  if (!std::isfinite(d)) not_finite(d);
   return d == 0 ? 0.0 : d;
 }
 
