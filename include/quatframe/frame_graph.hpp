@@ -372,11 +372,11 @@ class BasicFrameGraph {
   [[nodiscard]] Transform up_to(const std::string& name, const std::string& ancestor, const T* time,
                                 Extrapolation ex) const {
     Transform acc = Transform::identity();
-    std::string cur = name;
-    while (cur != ancestor) {
-      const Node& n = node(cur);
-      acc = edge(cur, n, time, ex) * acc;
-      cur = n.parent;
+    const std::string* cur = &name;  // names stay put in nodes_: walk by pointer, copy nothing
+    while (*cur != ancestor) {
+      const Node& n = node(*cur);
+      acc = edge(*cur, n, time, ex) * acc;
+      cur = &n.parent;
     }
     return acc;
   }
@@ -399,21 +399,30 @@ class BasicFrameGraph {
   /// The lowest common ancestor: walk the deeper one up until the two meet. Throws
   /// Error(unknown_frame), Error(disconnected).
   [[nodiscard]] std::string common_ancestor(const std::string& target, const std::string& source) const {
-    std::string a = source, b = target;
-    while (node(a).depth > node(b).depth) a = node(a).parent;
-    while (node(b).depth > node(a).depth) b = node(b).parent;
-    while (a != b) {
-      const std::string& pa = node(a).parent;
-      const std::string& pb = node(b).parent;
-      if (pa.empty() || pb.empty()) {
+    const Node* na = &node(source);
+    const Node* nb = &node(target);
+    const std::string* a = &source;
+    const std::string* b = &target;
+    while (na->depth > nb->depth) {
+      a = &na->parent;
+      na = &node(*a);
+    }
+    while (nb->depth > na->depth) {
+      b = &nb->parent;
+      nb = &node(*b);
+    }
+    while (*a != *b) {
+      if (na->parent.empty() || nb->parent.empty()) {
         ::quatframe::detail::raise(ErrorCode::disconnected, "frames '" + source + "' and '" + target +
                                                                 "' are in separate trees (roots '" + root_of(source) +
                                                                 "' and '" + root_of(target) + "')");
       }
-      a = pa;
-      b = pb;
+      a = &na->parent;
+      b = &nb->parent;
+      na = &node(*a);
+      nb = &node(*b);
     }
-    return a;
+    return *a;
   }
 
   [[nodiscard]] std::string root_of(std::string name) const {
