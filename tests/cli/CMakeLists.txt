@@ -525,3 +525,4 @@ cli_test(draw_png RC 0 ARGS draw example -o ${CMAKE_CURRENT_BINARY_DIR}/example.
 cli_test(draw_tree_is_current RC 0 EXACT ../../../docs/pictures/robot_tree.svg ARGS draw tree ${PROJECT_SOURCE_DIR}/examples/frames/robot.toml)
 cli_test(draw_frames_is_current RC 0 EXACT ../../../docs/pictures/robot_frames.svg ARGS draw frames ${PROJECT_SOURCE_DIR}/examples/frames/robot.toml --time 10 --axis-length 0.4)
 cli_test(draw_euler_is_current RC 0 EXACT ../../../docs/pictures/euler_lock.svg ARGS draw euler --seq zyx --intrinsic --degrees -- 30 90 20)
+include(${CMAKE_CURRENT_LIST_DIR}/frames_limits.cmake)

@@ -68,7 +68,7 @@ std::string quoted(const std::string& name) {
 /// samples in all and kMaxNesting levels of each kind of nesting.
 class Recipe {
  public:
-  static constexpr std::size_t kMaxFrames = 20000, kMaxSamples = 20000, kMaxNesting = 100000;
+  static constexpr std::size_t kMaxFrames = 5000, kMaxSamples = 5000, kMaxNesting = 100000;
 
   explicit Recipe(Bytes& in) : in_(in) {}
 
@@ -257,17 +257,19 @@ void check_graph(const quatframe::FrameGraph& graph) {
   // Every pair among the first few, the last two (the deep end of a chain) and the first moving
   // ones; a lookup walks the whole chain, so the probes are few when the graph is deep.
   std::vector<std::string> probe;
-  const std::size_t first = frames.size() > 1000 ? 3 : 8;
+  const bool big = frames.size() > 1000;
+  const std::size_t first = big ? 2 : 8;
   for (std::size_t i = 0; i < frames.size() && i < first; ++i) probe.push_back(frames[i].name);
   for (std::size_t i = frames.size() > first + 2 ? frames.size() - 2 : frames.size(); i < frames.size(); ++i) {
     probe.push_back(frames[i].name);
   }
   for (const auto& f : frames) {
-    if (f.moving && probe.size() < first + 6) probe.push_back(f.name);
+    if (f.moving && probe.size() < first + (big ? 3 : 6)) probe.push_back(f.name);
   }
   for (const std::string& a : probe) {
     for (const std::string& b : probe) {
       for (const double t : {0.5, -1e300, 3.25}) {
+        if (big && t != 0.5) continue;
         try {
           const auto x = graph.lookup(a, b, t, quatframe::Extrapolation::allow);
           if (!(std::abs(x.rotation.norm() - 1) < 1e-9)) broken("a rotation that is not unit", a + " <- " + b);

@@ -1,4 +1,5 @@
 // quatframe frames FILE: questions about the frames declared in a frames file.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -52,6 +53,24 @@ std::string text(const V& v) {
   return out;
 }
 
+/// A frame name for the terminal: control characters, NUL and bytes that are not UTF-8 escaped
+/// (\x01, \n, …), so that a name from a file cannot move the cursor or clear the screen.
+std::string shown(const std::string& name) { return quatframe::detail::printable(name); }
+/// A frame name for JSON: as it is (JSON escapes control characters), or escaped as for the
+/// terminal when it is not UTF-8 (which JSON cannot hold).
+nlohmann::json json_name(const std::string& name) {
+  try {
+    (void)nlohmann::json(name).dump();
+    return name;
+  } catch (const nlohmann::json::type_error&) {
+    return shown(name);
+  }
+}
+
+/// The tree's indentation: two spaces a level up to this depth; deeper frames say their depth
+/// instead, so that a chain of n frames prints in O(n) characters, not O(n²).
+constexpr int kIndentedLevels = 32;
+
 Pose lookup(const Graph& g, const FramesOptions& o, const std::string& to, const std::string& from) {
   if (o.time) return g.lookup(to, from, Real(*o.time), o.extrapolate ? Extrapolation::allow : Extrapolation::refuse);
   return g.lookup(to, from);
@@ -61,23 +80,29 @@ void print_tree(const Graph& g, const FramesOptions& o, Output& out) {
   const std::vector<FrameInfo> frames = g.frames();
   if (o.json) {
     nlohmann::json list = nlohmann::json::array();
+    bool ascii = false;
     for (const FrameInfo& f : frames) {
-      nlohmann::json j{{"name", f.name},
-                       {"parent", f.parent.empty() ? nlohmann::json() : nlohmann::json(f.parent)},
+      nlohmann::json j{{"name", json_name(f.name)},
+                       {"parent", f.parent.empty() ? nlohmann::json() : json_name(f.parent)},
                        {"moving", f.moving}};
       if (f.moving) {
         const auto [first, last] = g.time_range(f.name);
         j["time_range"] = {static_cast<double>(first), static_cast<double>(last)};
       }
       list.push_back(j);
+      ascii = ascii || shown(f.name) != f.name;
     }
-    out.write(nlohmann::json{{"frames", list}}.dump() + "\n");
+    // A name with control characters (C1 ones included, which JSON keeps raw in UTF-8): the whole
+    // line in ASCII, every such character written \uXXXX.
+    out.write(nlohmann::json{{"frames", list}}.dump(-1, ' ', ascii) + "\n");
     return;
   }
   std::string s;
   for (const FrameInfo& f : frames) {
-    s += std::string(static_cast<std::size_t>(2 * f.depth), ' ') + f.name;
-    if (!f.parent.empty()) s += "  (in " + f.parent + ")";
+    s += std::string(static_cast<std::size_t>(2 * std::min(f.depth, kIndentedLevels)), ' ');
+    if (f.depth > kIndentedLevels) s += fmt::format("[depth {}] ", f.depth);
+    s += shown(f.name);
+    if (!f.parent.empty()) s += "  (in " + shown(f.parent) + ")";
     if (f.moving) {
       const auto [first, last] = g.time_range(f.name);
       s += fmt::format("  moving: {} samples, t in [{}, {}]", g.sample_count(f.name), number(first), number(last));
@@ -109,8 +134,8 @@ void print_active(const Pose& t, const FramesOptions& o, Output& out) {
   const Matrix3<Real> r = matrix_from_quaternion(a);  // carries `from` coordinates into `to`
   if (o.json) {
     nlohmann::json j{
-        {"from", o.from},
-        {"to", o.to},
+        {"from", json_name(o.from)},
+        {"to", json_name(o.to)},
         {"convention", o.convention.name},
         {"translation", clean(origin)},
         {"quat", last ? nlohmann::json{json_number(a.x()), json_number(a.y()), json_number(a.z()), json_number(a.w())}
@@ -131,7 +156,7 @@ void print_active(const Pose& t, const FramesOptions& o, Output& out) {
   std::string s = fmt::format(
       "{} relative to {} ({} convention, as tf2_echo {} {} prints it): carries {} "
       "coordinates into {}\n",
-      o.from, o.to, o.convention.name, o.to, o.from, o.from, o.to);
+      shown(o.from), shown(o.to), o.convention.name, shown(o.to), shown(o.from), shown(o.from), shown(o.to));
   if (o.time) s += fmt::format("At time {}{}\n", number(*o.time), o.latest ? " (the latest common time)" : "");
   s += "- Translation: " + bracketed({origin(0), origin(1), origin(2)}) + "\n";
   s += fmt::format("- Rotation: in Quaternion ({}) {}\n", last ? "xyzw" : "wxyz",
@@ -157,8 +182,8 @@ void print_transform(const Pose& t, const FramesOptions& o, Output& out) {
   const char* kind = o.frame == EulerFrame::intrinsic ? "intrinsic" : "extrinsic";
   if (o.json) {
     nlohmann::json j{
-        {"from", o.from},
-        {"to", o.to},
+        {"from", json_name(o.from)},
+        {"to", json_name(o.to)},
         {"quat", {static_cast<double>(q.w()), clean(q.vec())[0], clean(q.vec())[1], clean(q.vec())[2]}},
         {"matrix", {clean(m.row(0).transpose()), clean(m.row(1).transpose()), clean(m.row(2).transpose())}},
         {"euler",
@@ -173,8 +198,9 @@ void print_transform(const Pose& t, const FramesOptions& o, Output& out) {
     out.write(j.dump() + "\n");
     return;
   }
-  std::string s = fmt::format("{} from {}: carries {} coordinates to {} (the seed's ^{}_{} q)\n", o.to, o.from, o.from,
-                              o.to, o.from, o.to);
+  const std::string from = shown(o.from), to = shown(o.to);
+  std::string s =
+      fmt::format("{} from {}: carries {} coordinates to {} (the seed's ^{}_{} q)\n", to, from, from, to, from, to);
   s += fmt::format("quat (w x y z): {} {}\n", number(std::abs(q.w()) <= Real(1e-15) ? Real(0) : q.w()), text(q.vec()));
   s += "matrix:\n";
   for (int r = 0; r < 3; ++r) s += "  " + text(m.row(r).transpose()) + "\n";
@@ -183,7 +209,7 @@ void print_transform(const Pose& t, const FramesOptions& o, Output& out) {
                    e.third_zeroed  ? "  # gimbal lock: first and third axes coincide, third angle set to 0"
                    : e.gimbal_lock ? "  # gimbal lock: first and third angles are determined only together"
                                    : "");
-  s += fmt::format("origin of {} in {}: {}\n", o.from, o.to, text(t.translation));
+  s += fmt::format("origin of {} in {}: {}\n", from, to, text(t.translation));
   out.write(s);
 }
 
@@ -203,9 +229,9 @@ void print_relative(const Graph& g, const FramesOptions& o, Output& out) {
       relative_rotation(lookup(g, o, o.global, a).rotation, lookup(g, o, o.global, b).rotation);
   const double angle = static_cast<double>(angle_out(o, rel.angle));
   if (o.json) {
-    out.write(nlohmann::json{{"from", a},
-                             {"to", b},
-                             {"global", o.global},
+    out.write(nlohmann::json{{"from", json_name(a)},
+                             {"to", json_name(b)},
+                             {"global", json_name(o.global)},
                              {"angle", angle},
                              {"degrees", o.degrees},
                              {"axis_in_global", clean(rel.axis_in_global)},
@@ -214,8 +240,9 @@ void print_relative(const Graph& g, const FramesOptions& o, Output& out) {
               "\n");
     return;
   }
-  out.write(fmt::format("{} is {} turned by {}{} about\n  {} in {}\n  {} in {}\n", b, a, number(angle),
-                        o.degrees ? "°" : " rad", text(rel.axis_in_global), o.global, text(rel.axis_in_first), a));
+  out.write(fmt::format("{} is {} turned by {}{} about\n  {} in {}\n  {} in {}\n", shown(b), shown(a), number(angle),
+                        o.degrees ? "°" : " rad", text(rel.axis_in_global), shown(o.global), text(rel.axis_in_first),
+                        shown(a)));
 }
 
 /// --time latest: the latest time every moving frame on the lookups' paths has data (tf2's
