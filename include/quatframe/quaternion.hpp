@@ -98,8 +98,8 @@ class Quaternion {
   [[nodiscard]] T norm() const noexcept(detail::nothrow_scalar<T>) {
     using std::sqrt;
     const T n2 = squared_norm();
-    if (detail::plain_square_sum(n2) || !detail::all_finite(wxyz())) return sqrt(n2);
-    return detail::safe_norm(wxyz());
+    if (detail::plain_square_sum(n2)) return sqrt(n2);
+    return norm_rescaled(n2);
   }
 
   /// q* = (w, −x, −y, −z).
@@ -148,6 +148,11 @@ class Quaternion {
 
  private:
   // The rare paths, kept out of line so that the common one stays small enough to inline.
+  EIGEN_DONT_INLINE T norm_rescaled(const T& n2) const {
+    using std::sqrt;
+    if (!detail::all_finite(wxyz())) return sqrt(n2);  // NaN, or ∞
+    return detail::safe_norm(wxyz());
+  }
   EIGEN_DONT_INLINE Quaternion normalized_rescaled() const {
     using std::sqrt;
     T largest;
