@@ -317,7 +317,7 @@ cli_test(overflow_apply_points RC 1 OUT "^$" ERR "^quatframe: a result overflows
   ARGS apply --format xyz-quat --by 1e308,0,0,1,0,0,0 --carry b-to-a --points -- 1e308 0 0)
 cli_test(overflow_rates RC 1 STDIN rates_overflow.txt OUT "^$" ERR "^quatframe: a result overflows: " ARGS rates)
 # The library's non_finite from finite input (a rotation vector longer than the largest double) says so.
-cli_test(finite_too_large RC 1 ERR "^quatframe: the values are finite but too large to compute with: the largest is value 1 \\(1.5e\\+308\\)\n$"
+cli_test(finite_too_large RC 1 ERR "^quatframe: [^\n]*; the values are finite but too large to compute with: the largest is value 1 \\(1.5e\\+308\\)\n$"
   ARGS convert --fast --from rotvec --to quat 1.5e308 1.5e308 0)
 # NaN, infinite and negative tolerances are usage errors, on every subcommand that takes one.
 cli_test(tolerance_nan RC 2 ERR "^quatframe: --tolerance: takes a finite number > 0, got 'nan'\n$" ARGS convert --from quat --to quat --tolerance nan 2 0 0 0)

@@ -269,9 +269,8 @@ std::vector<std::size_t> parse_columns(const std::string& list, std::size_t most
 
 std::string failure_message(const std::exception& e, const std::vector<Real>& numbers) {
   if (!is_overflow(e)) return e.what();
-  // The tool reads only finite numbers: what is not finite overflowed from finite input. The
-  // library's "contains NaN or infinity" would say otherwise, so its message is replaced.
-  if (dynamic_cast<const NonFiniteResult*>(&e) == nullptr) return largest_value_note(numbers);
+  // The tool reads only finite numbers: what is not finite overflowed from finite input, which
+  // the note says (where the library's message would speak of "NaN or infinity").
   return std::string(e.what()) + "; " + largest_value_note(numbers);
 }
 

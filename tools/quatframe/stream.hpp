@@ -80,8 +80,9 @@ void write_record_line(Output& out, const StreamOptions& options, const Record& 
 std::vector<std::size_t> parse_columns(const std::string& list, std::size_t most_field = kDefaultMaxLineBytes);
 
 /// The message of a line's failure `e`: its what(), and for a result that overflowed
-/// (NonFiniteResult, or the library's non_finite from finite input) which of the line's numbers
-/// is the largest, since all were finite ("…; the values are finite, the largest is value 3 (1e308)").
+/// (NonFiniteResult, or the library's non_finite from finite input) that the numbers were finite
+/// and which is the largest ("…; the values are finite but too large to compute with: the largest
+/// is value 3 (1e+308)").
 std::string failure_message(const std::exception& e, const std::vector<Real>& numbers);
 
 /// Parses a --delimiter: ',' or 'comma', 'tab' or '\t', ' ' or 'space', ';', '|'.
