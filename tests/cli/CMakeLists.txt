@@ -316,6 +316,9 @@ cli_test(overflow_keep_going_json RC 1 STDIN overflow.txt
 cli_test(overflow_apply_points RC 1 OUT "^$" ERR "^quatframe: a result overflows: .* the largest is value 1 \\(1e\\+308\\)\n$"
   ARGS apply --format xyz-quat --by 1e308,0,0,1,0,0,0 --carry b-to-a --points -- 1e308 0 0)
 cli_test(overflow_rates RC 1 STDIN rates_overflow.txt OUT "^$" ERR "^quatframe: a result overflows: " ARGS rates)
+cli_test(overflow_frames_json RC 1 OUT "^$" ERR "^quatframe: a result overflows: " ARGS frames ${DATA}/huge_origins.toml --from A --to B --json)
+cli_test(overflow_draw_frames RC 1 OUT "^$" ERR "^quatframe: a coordinate of the picture is not finite: the input's values are too large to draw\n$"
+  ARGS draw frames ${DATA}/huge_origins.toml)
 # The library's non_finite from finite input (a rotation vector longer than the largest double) says so.
 cli_test(finite_too_large RC 1 ERR "^quatframe: [^\n]*; the values are finite but too large to compute with: the largest is value 1 \\(1.5e\\+308\\)\n$"
   ARGS convert --fast --from rotvec --to quat 1.5e308 1.5e308 0)
