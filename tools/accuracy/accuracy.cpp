@@ -246,6 +246,49 @@ std::vector<Case> cases() {
   c.push_back({"matrix → Euler (all 24 flavours), near gimbal lock (δ in [1e-12, 1e-3])", "abs", 8,
                [=] { return matrix_euler_case(true); },
                "read from the entries: the angles themselves, to the matrix's precision (KDL's cases)"});
+  // Matrix → Euler of matrices with ε-level noise, near and at the lock: what is measured is the
+  // rebuild, the largest entry of (the elementary product of the returned angles, in long double) −
+  // (the given matrix), in ε. The old reading of both outer angles from their own product entries
+  // (noise there) rebuilt such matrices with errors up to 0.98 (4e15 ε).
+  const auto matrix_euler_rebuild_case = [](int noise) {
+    const EulerSequence seq = EulerSequence::parse(kSequences[static_cast<std::size_t>(uniform(0, 12))]);
+    const EulerFrame f = uniform(0, 1) < 0.5 ? EulerFrame::intrinsic : EulerFrame::extrinsic;
+    const double lock =
+        seq.is_proper() ? (uniform(0, 1) < 0.5 ? 0.0 : kPi) : (uniform(0, 1) < 0.5 ? -kPi / 2 : kPi / 2);
+    const double delta = uniform(0, 1) < 0.2 ? 0.0 : log_uniform(1e-18, 1e-2);
+    const double middle = lock > 0 ? lock - delta : lock + delta;
+    const Vd a(uniform(-kPi, kPi), middle, uniform(-kPi, kPi));
+    // Through a quaternion (sums of products: the small entries carry absolute noise ≈ ε).
+    Matrix3<double> m = matrix_from_euler(a, seq, f);
+    for (int i = 0; i < 9 && noise > 0; ++i) {
+      m(i) += static_cast<double>(static_cast<int>(uniform(-noise, noise + 1))) * kEps * 0.5;
+    }
+    const auto e = euler_from_matrix(m, seq, f);
+    return static_cast<double>(
+               (elementary_product_A_B(Vl(e.angles.cast<LD>()), seq, f) - m.cast<LD>()).cwiseAbs().maxCoeff()) /
+           kEps;
+  };
+  c.push_back({"matrix → Euler (all 24 flavours), from a quaternion, at and near lock (δ = 0 or in [1e-18, 1e-2])",
+               "rebuild", 8, [=] { return matrix_euler_rebuild_case(0); },
+               "largest entry of the rebuilt − given matrix, in ε; the given matrix is itself orthonormal only to a few ε"});
+  c.push_back({"matrix → Euler (all 24 flavours), entries also moved by up to ±2ε, at and near lock", "rebuild", 12,
+               [=] { return matrix_euler_rebuild_case(4); },
+               "largest entry of the rebuilt − given matrix, in ε; not re-orthonormalised (the input is up to ≈ 4ε off SO(3))"});
+  c.push_back({"matrix → Euler, KDL's frames test (10°, 20°, 30°): RPY, EulerZYX, EulerZYZ", "abs", 4,
+               [] {
+                 // KDL's RPY(a, b, c) = R_z(c) R_y(b) R_x(a) is extrinsic xyz; EulerZYX, EulerZYZ intrinsic.
+                 const Vd a(10 * kPi / 180, 20 * kPi / 180, 30 * kPi / 180);
+                 double worst = 0;
+                 for (const auto& [name, f] : {std::pair("xyz", EulerFrame::extrinsic), std::pair("zyx", EulerFrame::intrinsic),
+                                               std::pair("zyz", EulerFrame::intrinsic)}) {
+                   const EulerSequence seq = EulerSequence::parse(name);
+                   const Vl al = a.cast<LD>();
+                   const auto e = euler_from_matrix(Matrix3<double>(elementary_product_A_B(al, seq, f).cast<double>()), seq, f);
+                   for (int i = 0; i < 3; ++i) worst = std::max(worst, angle_error(e.angles(i), al(i)));
+                 }
+                 return worst;
+               },
+               "the angles of the matrix built from them (rounded to double), against the angles"});
   c.push_back({"Euler → quaternion (all 24 flavours)", "abs", 4,
                [] {
                  const EulerSequence seq = EulerSequence::parse(kSequences[static_cast<std::size_t>(uniform(0, 12))]);
@@ -278,6 +321,24 @@ std::vector<Case> cases() {
                  return quat_error(slerp(a, b, s), slerp(wide(a), wide(b), static_cast<LD>(s)));
                },
                ""});
+  c.push_back({"slerp, extrapolating (s in ±[1, 1e12], log-uniform): ‖result‖ − 1", "abs", 4,
+               [] {
+                 const Qd a = random_unit(), b = random_unit();
+                 const double s = (uniform(0, 1) < 0.5 ? -1 : 1) * log_uniform(1, 1e12);
+                 return static_cast<double>(std::abs(wide(slerp(a, b, s)).norm() - 1)) / kEps;
+               },
+               "the angle s·θ itself is rounded (by ε·s·θ); what is guaranteed is a unit result on the geodesic"});
+  c.push_back({"normalise, components scaled by 1e-300 … 1e300 (log-uniform)", "abs", 4,
+               [] {
+                 const Qd q = random_unit();
+                 const double scale = log_uniform(1e-300, 1e300);
+                 const Qd big(q.w() * scale, q.x() * scale, q.y() * scale, q.z() * scale);
+                 // the reference: the same scaled values normalised in long double (whose range is wider)
+                 const Ql wq = wide(big);
+                 const LD n = std::sqrt(wq.squared_norm());
+                 return abs_error(big.normalized().wxyz(), Vector4<LD>(wq.wxyz() / n));
+               },
+               "the sum of squares over- or underflows a double beyond ≈ 1e±154: then scaled by the largest component"});
   c.push_back({"non-unit quaternion inside the tolerance → frame rotation", "abs", 4,
                [] {
                  const Qd q = random_unit() * (1 + uniform(-0.99e-6, 0.99e-6));
@@ -451,13 +512,18 @@ int main(int argc, char** argv) {
         "- **rel**: difference relative to the reference's largest component / ε;\n"
         "- **rebuild**: near a gimbal lock the angles are ill-conditioned (a 1e-15 change of the input moves\n"
         "  the first and third angle by up to 1e-15/δ), so what is measured is whether the returned angles\n"
-        "  rebuild the input rotation: the geodesic distance, in ε radians.\n\n"
+        "  rebuild the input rotation: the geodesic distance, in ε radians (for matrix → Euler: the largest\n"
+        "  entry of rebuilt − given matrix, in ε).\n\n"
         "The test `accuracy.check` runs it with fewer samples and fails when any case exceeds its bound.\n\n%s\n"
         "## What cannot be better, and why\n\n"
         "- Euler angles of a quaternion near a gimbal lock: see *rebuild* above; the quaternion's own rounding\n"
         "  moves the first and third angle by about ε/δ, so no method can return them better, and quatframe\n"
-        "  guarantees the rotation instead. From a matrix the angles are read from its entries, which keep\n"
-        "  their relative precision near the lock: the angles themselves are measured (abs) there.\n"
+        "  guarantees the rotation instead. From a matrix built from its angles (as KDL builds one) the small\n"
+        "  entries near the lock keep their relative precision, and so do the angles read from them: measured\n"
+        "  (abs) there. A matrix with absolute noise (through a quaternion, or measured) is as ill-conditioned\n"
+        "  as a quaternion; the third angle is read from its product entries and the first after the third's\n"
+        "  turn is taken out (the well-conditioned sum or difference near the lock), so the angles rebuild the\n"
+        "  matrix to a few ε at any distance from the lock (the two matrix rebuild rows).\n"
         "- Tait–Bryan middle angle near 0: the direct method computes it as 2·atan2(·) − π/2, so its error is\n"
         "  absolute (a few ε rad), not relative: a middle angle of 1e-20 rad comes back as 0 ± 1e-16.\n"
         "- A matrix just inside the orthonormality tolerance: its quaternion is Shepperd's of the given matrix,\n"
