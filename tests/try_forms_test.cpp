@@ -248,10 +248,10 @@ RC_GTEST_PROP(TryForms, FrameBufferLookup, ()) {
   using FB = quatframe::FrameBuffer;
   FB buffer(std::chrono::seconds(10));
   const quatframe::RigidTransform<double> pose{Q(), V(1, 2, 3)};
-  buffer.set_transform("world", "base", std::chrono::seconds(1), pose);
-  buffer.set_transform("world", "base", std::chrono::seconds(2), pose);
+  (void)buffer.set_transform("world", "base", std::chrono::seconds(1), pose);
+  (void)buffer.set_transform("world", "base", std::chrono::seconds(2), pose);
   buffer.set_static_transform("base", "camera", pose);
-  buffer.set_transform("other_root", "lonely", std::chrono::seconds(1), pose);
+  (void)buffer.set_transform("other_root", "lonely", std::chrono::seconds(1), pose);
   const char* frames[] = {"world", "base", "camera", "lonely", "nowhere", ""};
   const std::string target = frames[*rc::gen::inRange(0, 6)];
   const std::string source = frames[*rc::gen::inRange(0, 6)];
