@@ -532,7 +532,6 @@ TEST(FrameBuffer, TheCacheWindowBoundsEachLink) {
   expect_pose(b.lookup("odom", "base", 4500ms).target_from_source, ros_pose(450, 0, 0), 1e-12);
 }
 
-
 TEST(FrameBuffer, AnyCacheTimeAndAnyStampWithoutOverflow) {
   // FrameBuffer{nanoseconds::max()} computed newest − cache_time, which overflowed (UBSan) and
   // refused or dropped samples as too old; any window and any stamp must work.

@@ -177,7 +177,6 @@ TEST(FrameGraph, LatestCommonTimeOfAPath) {
   EXPECT_EQ(qf_test::code_of([&] { g.add_root("/map"); }), ErrorCode::bad_frame_name);
 }
 
-
 // ---------------------------------------------------------------- issue 26: bounded on any input
 
 TEST(FrameGraph, FramesWalksADeepChainWithoutRecursion) {

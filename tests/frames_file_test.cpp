@@ -1,8 +1,8 @@
 // The frames file loader: the shipped seed.toml, every rotation form, and each kind of bad file
 // (the error must name the file, the line and the key).
+#include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <algorithm>
 #include <limits>
 #include <random>
 #include <string>
@@ -191,7 +191,6 @@ TEST(FramesFile, HostileInputs) {
   }
 }
 
-
 // ---------------------------------------------------------------- issue 26: bounded on any input
 
 namespace issue26 {
@@ -251,7 +250,8 @@ TEST(FramesFile, DottedKeyDepthIsRefusedBeforeTheParser) {
 
 std::string chain_file(int n) {
   std::string text = "[frames.f0]\n";
-  for (int i = 1; i < n; ++i) text += "[frames.f" + std::to_string(i) + "]\nparent = \"f" + std::to_string(i - 1) + "\"\n";
+  for (int i = 1; i < n; ++i)
+    text += "[frames.f" + std::to_string(i) + "]\nparent = \"f" + std::to_string(i - 1) + "\"\n";
   return text;
 }
 

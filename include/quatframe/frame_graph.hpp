@@ -118,9 +118,9 @@ class BasicFrameGraph {
       auto it = std::lower_bound(n.samples.begin(), n.samples.end(), time,
                                  [](const Sample& s, const T& value) { return s.time < value; });
       if (it != n.samples.end() && it->time == time) {
-        ::quatframe::detail::raise(ErrorCode::not_increasing, "moving frame '" + name +
-                                                                  "' already has a sample at time " +
-                                                                  detail::str(time) + ": each sample needs its own time");
+        ::quatframe::detail::raise(ErrorCode::not_increasing,
+                                   "moving frame '" + name + "' already has a sample at time " + detail::str(time) +
+                                       ": each sample needs its own time");
       }
       n.samples.insert(it, Sample{time, t});
     }
@@ -349,10 +349,10 @@ class BasicFrameGraph {
     }
     const T s = num / den;
     const auto too_far = [&] {
-      ::quatframe::detail::raise(ErrorCode::out_of_range,
-                                 "time " + detail::str(t) + " is too far outside the data of frame '" + name + "' (" +
-                                     detail::str(a.time) + " and " + detail::str(b.time) +
-                                     "): the extrapolated pose overflows");
+      ::quatframe::detail::raise(ErrorCode::out_of_range, "time " + detail::str(t) +
+                                                              " is too far outside the data of frame '" + name + "' (" +
+                                                              detail::str(a.time) + " and " + detail::str(b.time) +
+                                                              "): the extrapolated pose overflows");
     };
     if (!detail::is_finite(s)) too_far();
     const Transform raw{slerp(a.pose.rotation, b.pose.rotation, s),

@@ -120,7 +120,8 @@ inline void check_frames_file_nesting(std::string_view text, const std::string& 
       return n;
     }
     std::size_t j = i + 1;
-    while (j < n && text[j] != q && text[j] != '\n') j += basic && text[j] == '\\' && j + 1 < n && text[j + 1] != '\n' ? 2 : 1;
+    while (j < n && text[j] != q && text[j] != '\n')
+      j += basic && text[j] == '\\' && j + 1 < n && text[j + 1] != '\n' ? 2 : 1;
     return j < n && text[j] == q ? j + 1 : j;
   };
   const auto start_key = [&] {
@@ -330,7 +331,7 @@ class FramesFileReader {
   struct PendingSample {
     T time;
     RigidTransform<T> pose;
-    std::size_t index;           // in the file: samples[index]
+    std::size_t index;            // in the file: samples[index]
     const toml::node* time_node;  // for its line
   };
 
@@ -377,9 +378,8 @@ class FramesFileReader {
             fail(*again.time_node, key + ".samples[" + std::to_string(again.index) + "].time",
                  "time " + ::quatframe::detail::str(again.time) + " is given twice, on lines " +
                      std::to_string(first.time_node->source().begin.line) + " and " +
-                     std::to_string(again.time_node->source().begin.line) + " (samples[" +
-                     std::to_string(first.index) + "] and samples[" + std::to_string(again.index) +
-                     "]): each sample needs its own time",
+                     std::to_string(again.time_node->source().begin.line) + " (samples[" + std::to_string(first.index) +
+                     "] and samples[" + std::to_string(again.index) + "]): each sample needs its own time",
                  ErrorCode::not_increasing);
           }
         }
@@ -466,7 +466,8 @@ class FramesFileReader {
         where = quat;
         what = key + ".quat";
         const std::vector<T> c = numbers(*quat, what, 4);
-        const Quaternion<T> q = scalar_last_ ? Quaternion<T>(c[3], c[0], c[1], c[2]) : Quaternion<T>(c[0], c[1], c[2], c[3]);
+        const Quaternion<T> q =
+            scalar_last_ ? Quaternion<T>(c[3], c[0], c[1], c[2]) : Quaternion<T>(c[0], c[1], c[2], c[3]);
         check_unit_quaternion(q);
         q_parent_frame = active_quat_ ? q.normalized().conjugate() : q.normalized();
       }

@@ -75,14 +75,30 @@ class Recipe {
   std::string write() {
     for (int step = 0; step < 64 && !in_.empty(); ++step) {
       switch (in_.byte() % 8) {
-        case 0: chain(); break;
-        case 1: siblings(); break;
-        case 2: chosen_parent(); break;
-        case 3: moving(); break;
-        case 4: nesting(); break;
-        case 5: rotation(); break;
-        case 6: text_ += "[frames." + quoted(odd_name()) + "]\n"; break;  // a root, or a name again
-        case 7: text_ += std::string(1, static_cast<char>(in_.byte())); break;  // a stray byte
+        case 0:
+          chain();
+          break;
+        case 1:
+          siblings();
+          break;
+        case 2:
+          chosen_parent();
+          break;
+        case 3:
+          moving();
+          break;
+        case 4:
+          nesting();
+          break;
+        case 5:
+          rotation();
+          break;
+        case 6:
+          text_ += "[frames." + quoted(odd_name()) + "]\n";
+          break;  // a root, or a name again
+        case 7:
+          text_ += std::string(1, static_cast<char>(in_.byte()));
+          break;  // a stray byte
       }
     }
     return text_;
@@ -96,7 +112,8 @@ class Recipe {
     return odd_name();
   }
   std::string odd_name() {
-    static const char kOdd[] = {'\0', '\x01', '\x1b', '\n', '\r', '\t', '\x7f', '"', '\\', '.', '/', '[', ']', '#', 'a', ' '};
+    static const char kOdd[] = {'\0', '\x01', '\x1b', '\n', '\r', '\t', '\x7f', '"',
+                                '\\', '.',    '/',    '[',  ']',  '#',  'a',    ' '};
     std::string out;
     const std::size_t n = in_.byte() % 8;
     for (std::size_t i = 0; i < n; ++i) {
@@ -157,14 +174,15 @@ class Recipe {
     std::vector<std::uint32_t> times(n);
     for (std::size_t i = 0; i < n; ++i) times[i] = static_cast<std::uint32_t>(i) * (spread % 4 == 0 ? 1 : spread);
     for (std::size_t i = n; i > 1; --i) std::swap(times[i - 1], times[in_.u16() % i]);  // Fisher–Yates
-    if (n > 1 && spread % 3 == 0) {  // a repeat
+    if (n > 1 && spread % 3 == 0) {                                                     // a repeat
       const std::size_t to = in_.byte() % n;
       times[to] = times[in_.byte() % n];
     }
     std::string body = spread % 5 == 0 ? "" : "window = " + std::to_string(spread % 7 + 1) + "\n";
     const std::string me = "m" + std::to_string(names_.size());
     for (const std::uint32_t t : times) {
-      body += "[[frames." + me + ".samples]]\ntime = " + (spread % 2 == 0 ? std::to_string(t) : std::to_string(t) + ".5") +
+      body += "[[frames." + me +
+              ".samples]]\ntime = " + (spread % 2 == 0 ? std::to_string(t) : std::to_string(t) + ".5") +
               "\naxis = [0, 0, 1]\nangle_deg = " + std::to_string(t % 360) + "\norigin_in_parent = [" +
               std::to_string(t) + ", 0, 0]\n";
     }
@@ -203,8 +221,8 @@ class Recipe {
     if (!room(1) || names_.empty()) return;
     // n numbers from the bytes, in order, joined by ", ".
     const auto numbers = [this](int n) {
-      static const char* kNumbers[] = {"0", "1", "-1", "0.5", "1e308", "-1e308", "5e-324", "nan", "inf", "1e-300", "2",
-                                       "0.7071067811865476"};
+      static const char* kNumbers[] = {"0",      "1",   "-1",  "0.5",    "1e308", "-1e308",
+                                       "5e-324", "nan", "inf", "1e-300", "2",     "0.7071067811865476"};
       std::string out;
       for (int i = 0; i < n; ++i) {
         out += (i > 0 ? ", " : "") + std::string(kNumbers[in_.byte() % (sizeof kNumbers / sizeof *kNumbers)]);
@@ -213,12 +231,16 @@ class Recipe {
     };
     std::string body;
     switch (in_.byte() % 4) {
-      case 0: body = "quat = [" + numbers(4) + "]\n"; break;
+      case 0:
+        body = "quat = [" + numbers(4) + "]\n";
+        break;
       case 1:
         body = "axis = [" + numbers(3) + "]\n";
         body += "angle_rad = " + numbers(1) + "\n";
         break;
-      case 2: body = "euler = { seq = \"zyx\", kind = \"intrinsic\", angles_deg = [" + numbers(3) + "] }\n"; break;
+      case 2:
+        body = "euler = { seq = \"zyx\", kind = \"intrinsic\", angles_deg = [" + numbers(3) + "] }\n";
+        break;
       case 3:
         body = "matrix = [[" + numbers(3);
         body += "], [" + numbers(3);
