@@ -63,8 +63,8 @@ class FrameFileError : public Error {
 /// How deeply a frames file may nest, checked on the raw text before toml++ (which recurses on
 /// nesting) sees it: the parts of a table header (`[frames.B]`: 2) plus, at any point of a line,
 /// the parts of its dotted key and the arrays and inline tables open around it. A frames file
-/// needs 6 (`[[frames.X.samples]]`, `matrix = [[…]]`); deeper is refused with FrameFileError
-/// (bad_file) naming the line. Strings and comments are not counted.
+/// needs at most 9 (`samples = [{ euler = { angles_deg = [..] } }]` in `[frames.X]`); deeper is
+/// refused with FrameFileError (bad_file) naming the line. Strings and comments are not counted.
 inline constexpr int frames_file_max_nesting = 128;
 
 namespace detail {
@@ -91,7 +91,7 @@ inline void check_frames_file_nesting(std::string_view text, const std::string& 
     throw FrameFileError(ErrorCode::bad_file, file, line, "",
                          "nested deeper than " + std::to_string(limit) +
                              " levels (table header parts, dotted key parts, arrays and inline tables together; a "
-                             "frames file needs 6): refused before parsing");
+                             "frames file needs at most 9): refused before parsing");
   };
   const auto deeper = [&](int d) {
     if (d > limit) refuse();
