@@ -40,6 +40,8 @@ def jobs(R, n):
     a, b = rng.normal(size=(max(n, 3), 3)), rng.normal(size=(max(n, 3), 3))
     return {
         "from_quat → as_euler ZYX": lambda: R.from_quat(q).as_euler("ZYX"),
+        "from_euler ZYX": lambda: R.from_euler("ZYX", v),
+        "from_rotvec": lambda: R.from_rotvec(v),
         "as_matrix": lambda: r.as_matrix(),
         "from_matrix": lambda: R.from_matrix(m),
         "apply, one rotation": lambda: one.apply(v),

@@ -42,9 +42,11 @@ class GilRelease {
 /// the GIL released for a large one). What a binding checks and then computes from, with the GIL
 /// released, must be such private memory: the caller's own buffer may be written by another thread
 /// meanwhile, between the check and the use, and a checked invariant (finite, unit) would not hold.
+/// (The large stacks use a copy that stays in cache instead, a chunk or a row at a time: native.cpp's
+/// each_private_chunk, the drop-in's per-row copies; this whole copy is for the smaller inputs.)
 template <typename T>
 CArray<T> private_copy(CArray<T> a) {
-  if (a.ref_count() == 1 && a.owndata() && a.base().is_none()) return a;
+  if (a.ref_count() == 1 && a.owndata() && !a.base()) return a;  // (no base: a null pointer)
   CArray<T> copy(std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()));
   const auto n = static_cast<std::size_t>(a.size());
   const GilRelease release(n / 64);  // a memcpy is cheap per element: release it only when large
@@ -70,10 +72,9 @@ struct MatrixStack {
 };
 
 /// The matrices of `obj`, or ValueError with scipy's wording for another shape.
-inline MatrixStack matrix_stack(const py::object& obj, Memory memory) {
+inline MatrixStack matrix_stack(const py::object& obj) {
   MatrixStack m{CArray<double>::ensure(obj)};
   if (!m.array) throw py::value_error("Expected `matrix` to be an array of numbers.");
-  if (memory == Memory::own) m.array = private_copy(std::move(m.array));
   const CArray<double>& a = m.array;
   if (a.ndim() == 2 && a.shape(0) == 3 && a.shape(1) == 3) {
     m.single = true;

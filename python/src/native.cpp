@@ -7,7 +7,9 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
+#include <cstring>
 #include <random>
 #include <string>
 #include <utility>
@@ -64,6 +66,12 @@ std::vector<py::ssize_t> shape_for(std::size_t n, bool single, std::initializer_
   return stack_shape(n, single, tail);
 }
 
+/// The ValueError for a quatframe::Error of row i, naming `what` and the row (only for a stack).
+py::value_error row_error(bool single, const char* what, std::size_t i, const Error& e) {
+  if (single) return py::value_error(e.what());
+  return py::value_error(std::string(what) + " " + std::to_string(i) + ": " + e.what());
+}
+
 /// Runs f(i) for every row with the GIL released; a quatframe::Error of row i becomes a
 /// ValueError that names `what` and the row (only when there is more than one).
 template <typename F>
@@ -73,10 +81,41 @@ void each_row(std::size_t n, bool single, const char* what, F&& f) {
     try {
       f(i);
     } catch (const Error& e) {
-      if (single) throw py::value_error(e.what());
-      throw py::value_error(std::string(what) + " " + std::to_string(i) + ": " + e.what());
+      throw row_error(single, what, i, e);
     }
   }
+}
+
+constexpr std::size_t kChunkRows = 256;  // rows copied at a time by each_private_chunk (in L1)
+
+/// Runs f(first, count, rows) over the rows of r, a chunk of at most kChunkRows at a time, with
+/// the GIL released; `rows` is a private copy of those rows (width ≤ 9). What f checks is what it
+/// computes from, whatever another thread writes into the caller's array meanwhile, at the cost
+/// of a copy that stays in cache (a copy of the whole input first would read and write it all).
+template <typename T, typename F>
+void each_private_chunk(const Rows<T>& r, F&& f) {
+  std::array<T, 9 * kChunkRows> chunk;  // NOLINT(cppcoreguidelines-pro-type-member-init): written before read
+  const GilRelease release(r.n);
+  for (std::size_t first = 0; first < r.n; first += kChunkRows) {
+    const std::size_t count = std::min(kChunkRows, r.n - first);
+    std::memcpy(chunk.data(), r.row(first), count * r.width * sizeof(T));
+    f(first, count, static_cast<const T*>(chunk.data()));
+  }
+}
+
+/// Runs f(i, row) for every row of r, `row` a private copy of row i (each_private_chunk); errors
+/// as each_row.
+template <typename T, typename F>
+void each_private_row(const Rows<T>& r, const char* what, F&& f) {
+  each_private_chunk(r, [&](std::size_t first, std::size_t count, const T* rows) {
+    for (std::size_t k = 0; k < count; ++k) {
+      try {
+        f(first + k, rows + k * r.width);
+      } catch (const Error& e) {
+        throw row_error(r.single, what, first + k, e);
+      }
+    }
+  });
 }
 
 template <typename T>
@@ -124,11 +163,11 @@ so3::Perturbation perturbation(const std::string& form) {
 
 template <typename T>
 py::array checked_quaternions(const py::object& q_in, double tol) {
-  const Rows<T> q = rows<T>(q_in, 4, "q_wxyz", Memory::own);
+  const Rows<T> q = rows<T>(q_in, 4, "q_wxyz");
   auto out = CArray<T>(shape_for(q.n, q.single, {4}));
   T* o = out.mutable_data();
-  each_row(q.n, q.single, "quaternion", [&](std::size_t i) {
-    const Quaternion<T> x = quat_at(q.row(i));
+  each_private_row(q, "quaternion", [&](std::size_t i, const T* row) {
+    const Quaternion<T> x = quat_at(row);
     check_unit_quaternion(x, static_cast<T>(tol));
     put(o + 4 * i, x.normalized());
   });
@@ -146,14 +185,11 @@ py::array matrices_of(const py::object& q_in) {
 }
 
 py::array quaternions_of_matrices(const py::object& m_in, double tol) {
-  const MatrixStack stack = matrix_stack(m_in, Memory::own);
-  const CArray<double>& a = stack.array;
-  const std::size_t n = stack.n;
-  const bool single = stack.single;
-  auto out = CArray<double>(shape_for(n, single, {4}));
+  const MatrixStack stack = matrix_stack(m_in);
+  const Rows<double> m{stack.array, stack.n, stack.single, 9};
+  auto out = CArray<double>(shape_for(m.n, m.single, {4}));
   double* o = out.mutable_data();
-  each_row(n, single, "matrix", [&](std::size_t i) {
-    const double* p = a.data() + 9 * i;
+  each_private_row(m, "matrix", [&](std::size_t i, const double* p) {
     Matrix3<double> m;
     m << p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8];
     put(o + 4 * i, quaternion_from_matrix(m, tol));  // orthonormal within tol and det +1, or throws
@@ -165,12 +201,13 @@ template <typename T>
 py::array quaternions_of_euler(const py::object& angles_in, const std::string& seq, const std::string& frame) {
   const EulerSequence sequence = EulerSequence::parse(seq);
   const EulerFrame f = euler_frame(frame);
-  const Rows<T> a = rows<T>(angles_in, 3, "angles", Memory::own);
-  require_finite_rows(a.array.data(), a.n, 3, "`angles`");
+  const Rows<T> a = rows<T>(angles_in, 3, "angles");
   auto out = CArray<T>(shape_for(a.n, a.single, {4}));
   T* o = out.mutable_data();
-  const GilRelease release(a.n);
-  quaternions_from_euler(a.array.data(), o, a.n, sequence, f);
+  each_private_chunk(a, [&](std::size_t first, std::size_t count, const T* angles) {
+    require_finite_rows(angles, count, 3, "`angles`", first);
+    quaternions_from_euler(angles, o + 4 * first, count, sequence, f);
+  });
   return std::move(out);
 }
 
@@ -193,11 +230,14 @@ py::tuple euler_of(const py::object& q_in, const std::string& seq, const std::st
 /// Three-vector representations both ways (rotation vector, MRP, Gibbs).
 template <typename F>
 py::array from_three(const py::object& v_in, const char* what, F&& f) {
-  const Rows<double> v = rows<double>(v_in, 3, what, Memory::own);
-  require_finite_rows(v.array.data(), v.n, 3, (std::string("`") + what + "`").c_str());  // so3::exp checks nothing
+  const Rows<double> v = rows<double>(v_in, 3, what);
+  const std::string name = std::string("`") + what + "`";
   auto out = CArray<double>(shape_for(v.n, v.single, {4}));
   double* o = out.mutable_data();
-  each_row(v.n, v.single, what, [&](std::size_t i) { put(o + 4 * i, f(vec_at(v.row(i)))); });
+  each_private_row(v, what, [&](std::size_t i, const double* row) {
+    require_finite_rows(row, 1, 3, name.c_str(), i);  // (so3::exp checks nothing)
+    put(o + 4 * i, f(vec_at(row)));
+  });
   return std::move(out);
 }
 template <typename F>
@@ -217,13 +257,13 @@ py::array quaternions_of_axis_angle(const py::object& axis_in, const py::object&
     throw py::value_error("Expected `angle` to be a number or a 1-D array, got shape " + shape_text(angle) + ".");
   }
   angle = private_copy(std::move(angle));
-  const Pairing rows = pair_rows("from_axis_angle", axis.vectors("axis", "axes"),
+  const Pairing pairing = pair_rows("from_axis_angle", axis.vectors("axis", "axes"),
                                  vectors_of(static_cast<std::size_t>(angle.size()), shape_text(angle), "angle", "angles"));
   const bool single = axis.single && angle.ndim() == 0;
-  auto out = CArray<double>(shape_for(rows.n, single, {4}));
+  auto out = CArray<double>(shape_for(pairing.n, single, {4}));
   double* o = out.mutable_data();
-  each_row(rows.n, single, "rotation", [&](std::size_t i) {
-    put(o + 4 * i, quaternion_from_axis_angle(vec_at(axis.row(rows.first(i))), angle.data()[rows.second(i)], tol));
+  each_row(pairing.n, single, "rotation", [&](std::size_t i) {
+    put(o + 4 * i, quaternion_from_axis_angle(vec_at(axis.row(pairing.first(i))), angle.data()[pairing.second(i)], tol));
   });
   return std::move(out);
 }
@@ -421,12 +461,12 @@ py::tuple relative_of(const py::object& g_from_a, const py::object& g_from_b) {
 
 template <typename F>
 py::array vector_to_matrix(const py::object& v_in, F&& f) {
-  const Rows<double> v = rows<double>(v_in, 3, "phi", Memory::own);
-  require_finite_rows(v.array.data(), v.n, 3, "`phi`");
+  const Rows<double> v = rows<double>(v_in, 3, "phi");
   auto out = CArray<double>(shape_for(v.n, v.single, {3, 3}));
   double* o = out.mutable_data();
-  each_row(v.n, v.single, "vector", [&](std::size_t i) {
-    put(o + 9 * i, f(vec_at(v.row(i))));
+  each_private_row(v, "vector", [&](std::size_t i, const double* row) {
+    require_finite_rows(row, 1, 3, "`phi`", i);
+    put(o + 9 * i, f(vec_at(row)));
     if (!all_finite(o + 9 * i, 9)) {  // the Jacobians square |φ|: beyond ~1e154 they overflow
       throw Error(ErrorCode::non_finite, "the matrix of this `phi` overflows (|phi| too large)");
     }
@@ -438,12 +478,12 @@ py::array plus_of(const py::object& x_in, const py::object& phi_in, const std::s
   const so3::Perturbation p = perturbation(form);
   const Rows<double> x = rows<double>(x_in, 4, "x_wxyz");
   const Rows<double> phi = rows<double>(phi_in, 3, "phi", Memory::own);
-  const Pairing rows = pair_rows("plus", x.rotations(), phi.vectors("tangent", "tangents"));
+  const Pairing pairing = pair_rows("plus", x.rotations(), phi.vectors("tangent", "tangents"));
   require_finite_rows(phi.array.data(), phi.n, 3, "`phi`");
-  auto out = CArray<double>(shape_for(rows.n, x.single && phi.single, {4}));
+  auto out = CArray<double>(shape_for(pairing.n, x.single && phi.single, {4}));
   double* o = out.mutable_data();
-  each_row(rows.n, x.single && phi.single, "rotation", [&](std::size_t i) {
-    put(o + 4 * i, so3::plus(quat_at(x.row(rows.first(i))), vec_at(phi.row(rows.second(i))), p));
+  each_row(pairing.n, x.single && phi.single, "rotation", [&](std::size_t i) {
+    put(o + 4 * i, so3::plus(quat_at(x.row(pairing.first(i))), vec_at(phi.row(pairing.second(i))), p));
   });
   return std::move(out);
 }
@@ -452,11 +492,11 @@ py::array minus_of(const py::object& y_in, const py::object& x_in, const std::st
   const so3::Perturbation p = perturbation(form);
   const Rows<double> y = rows<double>(y_in, 4, "y_wxyz");
   const Rows<double> x = rows<double>(x_in, 4, "x_wxyz");
-  const Pairing rows = pair_rows("minus", y.rotations(), x.rotations());
-  auto out = CArray<double>(shape_for(rows.n, x.single && y.single, {3}));
+  const Pairing pairing = pair_rows("minus", y.rotations(), x.rotations());
+  auto out = CArray<double>(shape_for(pairing.n, x.single && y.single, {3}));
   double* o = out.mutable_data();
-  each_row(rows.n, x.single && y.single, "rotation", [&](std::size_t i) {
-    put(o + 3 * i, so3::minus(quat_at(y.row(rows.first(i))), quat_at(x.row(rows.second(i))), p));
+  each_row(pairing.n, x.single && y.single, "rotation", [&](std::size_t i) {
+    put(o + 3 * i, so3::minus(quat_at(y.row(pairing.first(i))), quat_at(x.row(pairing.second(i))), p));
   });
   return std::move(out);
 }

@@ -13,6 +13,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <new>
@@ -194,7 +195,7 @@ ScipyRotation from_quat(const py::object& quat, bool normalize) {
 
 ScipyRotation from_matrix(const py::object& matrix) {
   // The caller's memory: each result is checked (finite, then normalised), not the input.
-  const MatrixStack stack = matrix_stack(matrix, Memory::caller);
+  const MatrixStack stack = matrix_stack(matrix);
   const CArray<double>& a = stack.array;
   const std::size_t n = stack.n;
   const bool single = stack.single;
@@ -227,21 +228,23 @@ ScipyRotation from_matrix(const py::object& matrix) {
 /// From a rotation vector or MRP: `kind` is scipy's parameter name for the messages.
 template <typename Convert>
 ScipyRotation from_vectors(const py::object& vectors, const char* kind, Convert&& to_frame_quaternion) {
-  auto a = CArray<double>::ensure(vectors);
+  const auto a = CArray<double>::ensure(vectors);
   if (!a) throw py::value_error(std::string("Expected `") + kind + "` to be an array of numbers.");
   bool single = false;
   const py::ssize_t n = rows_of(a, 3, single);
   if (n < 0) {
     throw py::value_error(std::string("Expected `") + kind + "` to have shape (3,) or (N, 3), got " + shape_text(a));
   }
-  a = private_copy(std::move(a));  // checked, then computed from with the GIL released
   const auto count = static_cast<std::size_t>(n);
-  require_finite_rows(a.data(), count, 3, (std::string("`") + kind + "`").c_str());
+  const std::string name = std::string("`") + kind + "`";
   Numbers xyzw(4 * count);
   {
     const GilRelease release(count);
     for (std::size_t i = 0; i < count; ++i) {
-      const double* v = a.data() + 3 * i;
+      // The caller's memory, read once into a copy that is checked and then used.
+      std::array<double, 3> v;  // NOLINT(cppcoreguidelines-pro-type-member-init): written first
+      std::memcpy(v.data(), a.data() + 3 * i, sizeof v);
+      require_finite_rows(v.data(), 1, 3, name.c_str(), i);
       // quatframe's forms are frame rotations (B = A turned by the vector): scipy's active
       // quaternion is their conjugate.
       const Quaternion<double> q_A_B = to_frame_quaternion(Vector3<double>(v[0], v[1], v[2]));
@@ -271,7 +274,7 @@ bool check_sequence(const std::string& seq, std::size_t count) {
 ScipyRotation from_euler(const std::string& seq, const py::object& angles_in, bool degrees) {
   const bool intrinsic = check_sequence(seq, 0);
   const auto axes = static_cast<py::ssize_t>(seq.size());
-  auto a = CArray<double>::ensure(angles_in);
+  const auto a = CArray<double>::ensure(angles_in);
   if (!a) throw py::value_error("Expected `angles` to be an array of numbers.");
   bool single = false;
   py::ssize_t n = -1;
@@ -294,8 +297,8 @@ ScipyRotation from_euler(const std::string& seq, const py::object& angles_in, bo
   }
   const auto count = static_cast<std::size_t>(n);
   const auto width = static_cast<std::size_t>(axes);
-  a = private_copy(std::move(a));  // checked, then computed from with the GIL released
-  require_finite_rows(a.data(), count, width, "`angles`");
+  // `angles` is the caller's memory: each angle is read once, into a buffer that is checked (a
+  // NaN or an infinity stays one when scaled to radians) and then used.
   const double scale = degrees ? kPi / 180.0 : 1.0;
   Numbers xyzw(4 * count);
   const GilRelease release(count);
@@ -309,6 +312,7 @@ ScipyRotation from_euler(const std::string& seq, const py::object& angles_in, bo
     for (std::size_t first = 0; first < count; first += kChunk) {
       const std::size_t m = std::min(kChunk, count - first);
       for (std::size_t k = 0; k < 3 * m; ++k) radians[k] = a.data()[3 * first + k] * scale;
+      require_finite_rows(radians.data(), m, 3, "`angles`", first);
       quaternions_from_euler(radians.data(), wxyz.data(), m, sequence, frame);
       store_from_wxyz(wxyz.data(), xyzw.data() + 4 * first, m, true);
     }
@@ -316,9 +320,12 @@ ScipyRotation from_euler(const std::string& seq, const py::object& angles_in, bo
   }
   // One or two axes: the product of the elementary active turns, in the order of the matrices.
   for (std::size_t i = 0; i < count; ++i) {
+    std::array<double, 2> angles{};  // one or two axes
+    std::memcpy(angles.data(), a.data() + width * i, width * sizeof(double));
+    require_finite_rows(angles.data(), 1, width, "`angles`", i);
     Quaternion<double> q = Quaternion<double>::identity();
     for (std::size_t k = 0; k < width; ++k) {
-      const double half = 0.5 * a.data()[width * i + k] * scale;
+      const double half = 0.5 * angles[k] * scale;
       Vector3<double> axis = Vector3<double>::Zero();
       axis(static_cast<Eigen::Index>(std::tolower(seq[k]) - 'x')) = std::sin(half);
       const Quaternion<double> turn(std::cos(half), axis);
@@ -411,14 +418,14 @@ py::array as_euler(const ScipyRotation& r, const std::string& seq, bool degrees)
 // ---------------------------------------------------------------- operations
 
 ScipyRotation compose(const ScipyRotation& p, const ScipyRotation& q) {
-  const Pairing rows = pair_rows("compose", rotations_of(p.size()), rotations_of(q.size()));
-  const std::size_t n = rows.n;
+  const Pairing pairing = pair_rows("compose", rotations_of(p.size()), rotations_of(q.size()));
+  const std::size_t n = pairing.n;
   Numbers xyzw(4 * n);
   {
     const GilRelease release(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const double* a = p.data() + 4 * rows.first(i);
-      const double* b = q.data() + 4 * rows.second(i);
+      const double* a = p.data() + 4 * pairing.first(i);
+      const double* b = q.data() + 4 * pairing.second(i);
       // scipy's p * q applies q first: the Hamilton product p ⊗ q of the active quaternions.
       // Normalised, as scipy does, so that repeated products stay unit.
       const Quaternion<double> c =
@@ -456,16 +463,16 @@ py::array apply(const ScipyRotation& r, const py::object& vectors, bool inverse_
   const py::ssize_t nv = rows_of(v, 3, single_vector);
   if (nv < 0) throw py::value_error("Expected input of shape (3,) or (P, 3), got " + shape_text(v) + ".");
   const auto n_vectors = static_cast<std::size_t>(nv);
-  const Pairing rows = pair_rows("apply", rotations_of(r.size()), vectors_of(n_vectors, shape_text(v)));
-  const std::size_t n = rows.n;
+  const Pairing pairing = pair_rows("apply", rotations_of(r.size()), vectors_of(n_vectors, shape_text(v)));
+  const std::size_t n = pairing.n;
   auto out = empty_array<double>(stack_shape(n, r.single() && single_vector, {3}));
   double* o = out.mutable_data();
   const double* in = v.data();
   const double s = inverse_rotation ? -1.0 : 1.0;
   // `vectors` is the caller's memory, read once with the GIL released: each block's results are
   // checked while in cache (require_finite_results), not the input before it is used.
-  const auto input_row = [in, &rows](std::size_t i) {
-    const std::size_t row = rows.second(i);
+  const auto input_row = [in, &pairing](std::size_t i) {
+    const std::size_t row = pairing.second(i);
     return std::pair<std::size_t, const double*>(row, in + 3 * row);
   };
   const GilRelease release(n);
@@ -476,7 +483,7 @@ py::array apply(const ScipyRotation& r, const py::object& vectors, bool inverse_
     constexpr std::size_t kBlock = 2048;  // vectors: 48 KiB in, 48 KiB out
     for (std::size_t first = 0; first < n; first += kBlock) {
       const std::size_t count = std::min(kBlock, n - first);
-      transform_vectors(rotation, in + 3 * rows.second(first), o + 3 * first, count);
+      transform_vectors(rotation, in + 3 * pairing.second(first), o + 3 * first, count);
       require_finite_results(o + 3 * first, count, first, "`vectors`", input_row);
     }
     return std::move(out);
@@ -602,9 +609,10 @@ py::tuple align_vectors(const py::object& a_in, const py::object& b_in, const py
 /// are kept as they are, bit for bit) and of the shape its `single` says.
 ScipyRotation from_state(const py::tuple& state) {
   if (state.size() != 2) throw py::value_error("A Rotation's state is (quaternions, single).");
-  const bool single = state[1].cast<bool>();
-  const auto q = private_copy(CArray<double>::ensure(state[0]));
+  const bool single = py::bool_(state[1]);
+  auto q = CArray<double>::ensure(state[0]);
   if (!q) throw py::value_error("Expected the quaternions of a Rotation's state to be an array of numbers.");
+  q = private_copy(std::move(q));
   const bool shape_ok = single ? (q.ndim() == 1 && q.shape(0) == 4) : (q.ndim() == 2 && q.shape(1) == 4);
   if (!shape_ok) {
     throw py::value_error(std::string("Expected the quaternions of a ") + (single ? "single " : "stacked ") +

@@ -175,6 +175,35 @@ def test_extreme_but_finite_quaternions_are_normalised_not_refused():
             np.testing.assert_allclose(np.atleast_2d(r.as_quat())[0], expected, rtol=0, atol=2e-16)
 
 
+def test_a_checked_input_is_copied_a_chunk_at_a_time_not_whole():
+    # What is checked and then built into a rotation is copied into a buffer a chunk at a time (in
+    # cache), so that another thread cannot change it in between: a C-contiguous float64 input
+    # costs no copy of its own, a Fortran-order one numpy's conversion only.
+    import tracemalloc
+
+    def peak(f):
+        tracemalloc.start()
+        tracemalloc.reset_peak()
+        before = tracemalloc.get_traced_memory()[0]
+        f()
+        used = tracemalloc.get_traced_memory()[1] - before
+        tracemalloc.stop()
+        return used
+
+    q = unit(200_000)  # 6.4 MB
+    out = q.nbytes
+    fortran = np.asfortranarray(q)
+    for build in (lambda a: qf.FrameRotation(a, to="B", from_="A"), QR.from_quat):
+        in_place = peak(lambda: build(q))  # (a Rotation's own storage is not numpy's: not counted)
+        assert in_place < out + 500_000
+        assert q.nbytes - 500_000 < peak(lambda: build(fortran)) - in_place < q.nbytes + 500_000
+    v = q[:, :3].copy()
+    for build in (lambda a: qf.FrameRotation.from_euler("zyx", a, frame="intrinsic", to="B", from_="A"),
+                  lambda a: qf.FrameRotation.from_rotvec(a, to="B", from_="A"), QR.from_rotvec,
+                  lambda a: QR.from_euler("ZYX", a)):
+        assert peak(lambda: build(v)) < out + 500_000
+
+
 # ---------------------------------------------------------------- a thread writing the input
 
 
@@ -261,7 +290,7 @@ def test_a_thread_writing_nan_into_the_vectors_never_gives_nan_out():
 
 # ================================================================ properties (hypothesis)
 
-PROPERTY = settings(max_examples=150, deadline=None, derandomize=True,
+PROPERTY = settings(max_examples=150, deadline=None, derandomize=True, database=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 
 EXTREMES = [np.nan, np.inf, -np.inf, 1e300, -1e300, 1e-300, -1e-300, 5e-324, 1e-310, 0.0, -0.0]
