@@ -237,9 +237,9 @@ TEST(FramesFile, DottedKeyDepthIsRefusedBeforeTheParser) {
   EXPECT_EQ(e.code(), ErrorCode::unknown_frame) << e.what();  // the parser saw the file: parent 'x.y.z' unknown
   // At the limit the parser reads it (128 levels: two for [frames.A], one for the key, 125
   // arrays), one more is refused.
-  const auto nested = [](int arrays) {
-    return "[frames.A]\nparent_list = " + std::string(static_cast<std::size_t>(arrays), '[') +
-           std::string(static_cast<std::size_t>(arrays), ']') + "\n";
+  const auto nested = [](int levels) {
+    return "[frames.A]\nparent_list = " + std::string(static_cast<std::size_t>(levels), '[') +
+           std::string(static_cast<std::size_t>(levels), ']') + "\n";
   };
   e = error_of(nested(125));
   EXPECT_EQ(e.key(), "frames.A.parent_list") << e.what();  // past the limit check: an unknown key
