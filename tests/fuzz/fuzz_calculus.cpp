@@ -11,42 +11,25 @@
 
 #include <quatframe/quatframe.hpp>
 
+#include "fuzz_input.hpp"
+
 namespace {
 using Q = quatframe::Quaternion<double>;
 using V = quatframe::Vector3<double>;
 namespace so3 = quatframe::so3;
 
-struct Bytes {
-  const std::uint8_t* data;
-  std::size_t size;
-  std::uint8_t byte() {
-    if (size == 0) return 0;
-    --size;
-    return *data++;
-  }
-  double number() {
-    double d = 0;
-    if (size >= sizeof d) {
-      std::memcpy(&d, data, sizeof d);
-      data += sizeof d;
-      size -= sizeof d;
-    }
-    return d;
-  }
+struct Bytes : fuzz::Bytes {
   V vec() {
     const double x = number(), y = number(), z = number();
     return V(x, y, z);
   }
 };
-
-void require(bool ok) {
-  if (!ok) std::abort();
-}
+using fuzz::require;
 bool unit(const Q& q) { return q.wxyz().allFinite() && std::abs(q.norm() - 1) <= 1e-12; }
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  Bytes in{data, size};
+  Bytes in{{data, size}};
   const int what = in.byte() % 5;
   const auto form = in.byte() % 2 ? so3::Perturbation::right : so3::Perturbation::left;
   try {

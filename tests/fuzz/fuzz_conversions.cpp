@@ -9,34 +9,16 @@
 
 #include <quatframe/quatframe.hpp>
 
+#include "fuzz_input.hpp"
+
 namespace {
 struct A {};
 struct B {};
 using R = quatframe::FrameRotation<B, A>;
 using V = quatframe::Vector3<double>;
 
-struct Bytes {
-  const std::uint8_t* data;
-  std::size_t size;
-  std::uint8_t byte() {
-    if (size == 0) return 0;
-    --size;
-    return *data++;
-  }
-  double number() {
-    double d = 0;
-    if (size >= sizeof d) {
-      std::memcpy(&d, data, sizeof d);
-      data += sizeof d;
-      size -= sizeof d;
-    }
-    return d;
-  }
-};
-
-void require(bool ok) {
-  if (!ok) std::abort();
-}
+using fuzz::Bytes;
+using fuzz::require;
 
 bool finite(const quatframe::Quaternion<double>& q) { return q.wxyz().allFinite(); }
 bool same(const R& a, const R& b) { return quatframe::angular_distance(a, b) <= 1e-9; }

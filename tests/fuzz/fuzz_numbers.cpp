@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "fuzz_input.hpp"
 #include "record.hpp"
 #include "rotation_io.hpp"
 #include "text.hpp"
@@ -57,12 +58,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       const auto values = parse_numbers(line);
       for (long double v : values) {
-        if (!std::isfinite(v)) std::abort();
+        fuzz::require(std::isfinite(v));
       }
       for (const Choice& o : choices) {
         try {
           const std::string out = convert_one(o, values);
-          if (out.find("nan") != std::string::npos || out.find("inf") != std::string::npos) std::abort();
+          fuzz::require(out.find("nan") == std::string::npos && out.find("inf") == std::string::npos);
         } catch (const InputError&) {
         } catch (const quatframe::Error&) {
         }
