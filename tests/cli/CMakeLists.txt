@@ -374,6 +374,11 @@ add_test(NAME cli.invalid_utf8_keep_going_json COMMAND sh -c
   "printf '1 0 \\377 0\\n' | '${QF}' convert --from quat --to quat --keep-going --json 2>/dev/null; echo rc=$?")
 set_tests_properties(cli.invalid_utf8_keep_going_json PROPERTIES PASS_REGULAR_EXPRESSION
   "^\\{\"error\":\"line 1: value 3 '\\\\\\\\xff' is not a number\"\\}\nrc=1\n$")
+# A field that is not UTF-8 cannot go into JSON: named, instead of nlohmann's type_error.316.
+add_test(NAME cli.columns_json_not_utf8 COMMAND sh -c
+  "printf 's,qw,qx,qy,qz\\n\\377,1,0,0,0\\n' | '${QF}' convert --from quat --to quat --columns 2-5 --header --json 2>&1; echo rc=$?")
+set_tests_properties(cli.columns_json_not_utf8 PROPERTIES PASS_REGULAR_EXPRESSION
+  "^quatframe: line 2: field 1 '\\\\xff' is not UTF-8: JSON cannot carry it\nrc=1\n$")
 # The not-unit hint names only options the subcommand has: frames and draw tree have neither.
 cli_test(frames_no_hint RC 1 ERR "bad_quat.toml:4: frames.B.quat: quaternion norm is [0-9.]+, not 1 \\(tolerance [^)]*\\)\n$" ARGS frames ${DATA}/bad_quat.toml)
 cli_test(draw_tree_no_hint RC 1 ERR "bad_quat.toml:4: frames.B.quat: quaternion norm is [0-9.]+, not 1 \\(tolerance [^)]*\\)\n$" ARGS draw tree ${DATA}/bad_quat.toml)

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <quatframe/error.hpp>
 
 #include "output.hpp"
 #include "rotation_io.hpp"
@@ -39,9 +40,10 @@ int& exit_status();
 /// a norm may be, --normalize accepts any non-zero value" for not_unit), or "".
 std::string error_hint(ErrorCode code, const CLI::App& cmd);
 
-/// Registers --tolerance (a finite number > 0) and --gimbal-tolerance (finite, >= 0) style
-/// options: one validator for every subcommand that takes one; NaN, infinities and negative
-/// numbers are usage errors naming the option.
+/// The one check of every tolerance option: --tolerance takes a finite number > 0,
+/// --gimbal-tolerance (zero_allowed) a finite number >= 0; NaN (which compares false and would
+/// switch the check off), infinities and negative numbers are usage errors naming the option.
+/// frames.cpp's --gimbal-tolerance may use it too.
 CLI::Validator tolerance_validator(bool zero_allowed);
 
 /// Registers --max-line-bytes N (default 1 MiB, at most 1 GiB) on a subcommand that reads lines.

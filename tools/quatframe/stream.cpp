@@ -83,6 +83,28 @@ void append_joined(std::string& out, const std::vector<std::string>& fields, cha
   }
 }
 
+/// Which field (or header name) holds bytes that are not UTF-8, which JSON cannot carry: named
+/// on the error path only, where dump() has refused the line.
+std::string invalid_utf8_field(const std::vector<std::string>& fields, const std::vector<std::string>& header,
+                               const std::vector<std::size_t>& columns) {
+  const auto picked = [&](std::size_t i) { return std::find(columns.begin(), columns.end(), i + 1) != columns.end(); };
+  const auto bad = [](const std::string& s) {
+    try {
+      (void)nlohmann::json(s).dump();
+      return false;
+    } catch (const nlohmann::json::type_error&) {
+      return true;
+    }
+  };
+  for (std::size_t i = 0; i < header.size() && i < fields.size(); ++i) {
+    if (!picked(i) && bad(header[i])) return fmt::format("header field {} {} is not UTF-8: JSON cannot carry it", i + 1, quote_word(header[i]));
+  }
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (!picked(i) && bad(fields[i])) return fmt::format("field {} {} is not UTF-8: JSON cannot carry it", i + 1, quote_word(fields[i]));
+  }
+  return "a field is not UTF-8: JSON cannot carry it";
+}
+
 /// The output fields of a --columns line: the input fields with the first picked column
 /// (the lowest-numbered) replaced by the result's fields and the other picked columns removed.
 void replace_columns(const std::vector<std::string>& in, const std::vector<std::size_t>& columns,
@@ -186,7 +208,11 @@ std::size_t stream_records(std::istream& in, Output& out, const StreamOptions& o
               others[key] = fields[i];
             }
             record.json["fields"] = others;
-            text += record.json.dump();
+            try {
+              text += record.json.dump();
+            } catch (const nlohmann::json::type_error&) {
+              throw InputError(invalid_utf8_field(fields, header_names, o.columns));
+            }
           } else {
             record_fields(record, result_fields);
             replace_columns(fields, o.columns, result_fields, out_fields);
