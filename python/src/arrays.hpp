@@ -118,25 +118,6 @@ void require_finite_rows(const T* data, std::size_t rows, std::size_t width, con
   }
 }
 
-/// Raises ValueError unless the `count` rows of 3 results at `out` (result rows first, first + 1,
-/// …) are all finite. A binding that reads the caller's memory with the GIL released checks what
-/// comes out rather than what went in, which another thread may write between a check and the use:
-/// a NaN or an infinity in an input row makes its result non-finite, so this is the same check, and
-/// it also refuses a result that overflows. `input_row(i)` gives (its number, its values) of the
-/// input row of result row i, for the message (naming the row and value, as require_finite_rows).
-template <typename T, typename InputRow>
-void require_finite_results(const T* out, std::size_t count, std::size_t first, const char* what,
-                            InputRow&& input_row) {
-  if (all_finite(out, 3 * count)) return;
-  for (std::size_t i = 0; i < count; ++i) {
-    if (all_finite(out + 3 * i, 3)) continue;
-    const auto [row, values] = input_row(first + i);
-    require_finite_rows(values, 1, 3, what, row);
-    throw py::value_error(std::string("The result for ") + what + " row " + std::to_string(row) +
-                          " overflows: a component is beyond the largest floating-point number.");
-  }
-}
-
 /// One input of a row-by-row operation, for pair_rows: `n` rows, each one `noun` (plural
 /// `nouns`), from an array of shape `shape` ("" for an object that has no array, a Rotation).
 /// `rotations` marks a stack of rotations: an empty one does not pair with a single row.

@@ -186,10 +186,10 @@ py::array matrices_of(const py::object& q_in) {
 
 py::array quaternions_of_matrices(const py::object& m_in, double tol) {
   const MatrixStack stack = matrix_stack(m_in);
-  const Rows<double> m{stack.array, stack.n, stack.single, 9};
-  auto out = CArray<double>(shape_for(m.n, m.single, {4}));
+  const Rows<double> matrices{stack.array, stack.n, stack.single, 9};
+  auto out = CArray<double>(shape_for(matrices.n, matrices.single, {4}));
   double* o = out.mutable_data();
-  each_private_row(m, "matrix", [&](std::size_t i, const double* p) {
+  each_private_row(matrices, "matrix", [&](std::size_t i, const double* p) {
     Matrix3<double> m;
     m << p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8];
     put(o + 4 * i, quaternion_from_matrix(m, tol));  // orthonormal within tol and det +1, or throws
@@ -348,8 +348,6 @@ py::array compose_of(const py::object& a_in, const py::object& b_in) {
   return std::move(out);
 }
 
-constexpr std::size_t kBlock = 2048;  // vectors per block: 48 KiB in, 48 KiB out (double)
-
 /// q ⊗ (0, v) ⊗ q* per row: one rotation and many vectors goes to the batch kernel.
 template <typename T>
 py::array transform_of(const py::object& q_in, const py::object& v_in) {
@@ -360,24 +358,26 @@ py::array transform_of(const py::object& q_in, const py::object& v_in) {
   auto out = CArray<T>(shape_for(n, q.single && v.single, {3}));
   T* o = out.mutable_data();
   const GilRelease release(n);
-  // A block at a time, each block's results checked while they are in cache (the input is the
-  // caller's memory: what must be finite is what comes out, see require_finite_results).
-  for (std::size_t first = 0; first < n; first += kBlock) {
-    const std::size_t count = std::min(kBlock, n - first);
-    T* out_block = o + 3 * first;
+  // The caller's vectors are copied a block at a time into a buffer in cache, checked there and
+  // rotated from there (the kernels stream their results past the cache: checking those would
+  // read them back from memory).
+  if (v.n == 1 && n != 1) {  // one vector, many rotations
+    const std::array<T, 3> x{v.row(0)[0], v.row(0)[1], v.row(0)[2]};
+    require_finite_rows(x.data(), 1, 3, "`vectors`", 0);
+    const Vector3<T> one(x[0], x[1], x[2]);
+    for (std::size_t i = 0; i < n; ++i) put(o + 3 * i, transform(quat_at(q.row(i)), one));
+    return std::move(out);
+  }
+  std::array<T, 3 * kChunkRows> block;  // NOLINT(cppcoreguidelines-pro-type-member-init): written before read
+  for (std::size_t first = 0; first < n; first += kChunkRows) {
+    const std::size_t count = std::min(kChunkRows, n - first);
+    std::memcpy(block.data(), v.row(first), 3 * count * sizeof(T));
+    require_finite_rows(block.data(), count, 3, "`vectors`", first);
     if (q.n == 1) {
-      transform_vectors(quat_at(q.row(0)), v.row(first), out_block, count);  // through M(q), computed once
-    } else if (q.n == v.n) {
-      transform_vectors(q.row(first), v.row(first), out_block, count);  // q[i] ⊗ v[i] ⊗ q[i]*
+      transform_vectors(quat_at(q.row(0)), block.data(), o + 3 * first, count);  // through M(q)
     } else {
-      const T* x = v.row(0);
-      const Vector3<T> one(x[0], x[1], x[2]);
-      for (std::size_t i = 0; i < count; ++i) put(out_block + 3 * i, transform(quat_at(q.row(first + i)), one));
+      transform_vectors(q.row(first), block.data(), o + 3 * first, count);  // q[i] ⊗ v[i] ⊗ q[i]*
     }
-    require_finite_results(out_block, count, first, "`vectors`", [&](std::size_t i) {
-      const std::size_t r = p.second(i);
-      return std::pair<std::size_t, const T*>(r, v.row(r));
-    });
   }
   return std::move(out);
 }

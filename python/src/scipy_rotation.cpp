@@ -469,34 +469,35 @@ py::array apply(const ScipyRotation& r, const py::object& vectors, bool inverse_
   double* o = out.mutable_data();
   const double* in = v.data();
   const double s = inverse_rotation ? -1.0 : 1.0;
-  // `vectors` is the caller's memory, read once with the GIL released: each block's results are
-  // checked while in cache (require_finite_results), not the input before it is used.
-  const auto input_row = [in, &pairing](std::size_t i) {
-    const std::size_t row = pairing.second(i);
-    return std::pair<std::size_t, const double*>(row, in + 3 * row);
-  };
   const GilRelease release(n);
+  // The caller's vectors are copied a block at a time into a buffer in cache, checked there and
+  // rotated from there (the kernels stream their results past the cache: checking those would
+  // read them back from memory).
+  std::array<double, 3 * kChunk> block;  // NOLINT(cppcoreguidelines-pro-type-member-init): written before read
+  const auto checked_block = [in, &block](std::size_t first, std::size_t count) {
+    std::memcpy(block.data(), in + 3 * first, 3 * count * sizeof(double));
+    require_finite_rows(block.data(), count, 3, "`vectors`", first);
+    return static_cast<const double*>(block.data());
+  };
   if (r.size() == 1) {
-    // One rotation, many vectors: the batch kernel through R(q), computed once, a block at a time.
+    // One rotation, many vectors: the batch kernel through R(q), computed once per block.
     const double* q = r.data();
     const Quaternion<double> rotation(q[3], s * q[0], s * q[1], s * q[2]);
-    constexpr std::size_t kBlock = 2048;  // vectors: 48 KiB in, 48 KiB out
-    for (std::size_t first = 0; first < n; first += kBlock) {
-      const std::size_t count = std::min(kBlock, n - first);
-      transform_vectors(rotation, in + 3 * pairing.second(first), o + 3 * first, count);
-      require_finite_results(o + 3 * first, count, first, "`vectors`", input_row);
+    for (std::size_t first = 0; first < n; first += kChunk) {
+      const std::size_t count = std::min(kChunk, n - first);
+      transform_vectors(rotation, checked_block(first, count), o + 3 * first, count);
     }
     return std::move(out);
   }
   if (n_vectors == r.size()) {
     // A rotation per vector: the batch kernel q ⊗ v ⊗ q*, on chunks reordered to (w, x, y, z).
-    for_wxyz_chunks(r, inverse_rotation, [in, o, &input_row](const double* wxyz, std::size_t first, std::size_t count) {
-      transform_vectors(wxyz, in + 3 * first, o + 3 * first, count);
-      require_finite_results(o + 3 * first, count, first, "`vectors`", input_row);
+    for_wxyz_chunks(r, inverse_rotation, [o, &checked_block](const double* wxyz, std::size_t first, std::size_t count) {
+      transform_vectors(wxyz, checked_block(first, count), o + 3 * first, count);
     });
     return std::move(out);
   }
-  const Vector3<double> x(in[0], in[1], in[2]);  // one vector, many rotations
+  const double* one = checked_block(0, 1);  // one vector, many rotations
+  const Vector3<double> x(one[0], one[1], one[2]);
   for (std::size_t i = 0; i < n; ++i) {
     const double* q = r.data() + 4 * i;
     const Vector3<double> y = transform(Quaternion<double>(q[3], s * q[0], s * q[1], s * q[2]), x);
@@ -504,7 +505,6 @@ py::array apply(const ScipyRotation& r, const py::object& vectors, bool inverse_
     o[3 * i + 1] = y.y();
     o[3 * i + 2] = y.z();
   }
-  require_finite_results(o, n, 0, "`vectors`", input_row);
   return std::move(out);
 }
 
