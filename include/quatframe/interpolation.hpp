@@ -15,14 +15,6 @@ enum class Extrapolation {
            ///< angular and linear rate), the end segment's cubic of a spline
 };
 
-namespace detail {
-/// q.normalized(), out of line: slerp's rare extrapolation branch.
-template <typename T>
-[[nodiscard]] EIGEN_DONT_INLINE Quaternion<T> normalized_out_of_line(const Quaternion<T>& q) {
-  return q.normalized();
-}
-}  // namespace detail
-
 /// Spherical linear interpolation from unit q0 (s = 0) to unit q1 (s = 1) along the shorter
 /// arc (q1 is negated when q0·q1 < 0), at constant angular rate: q0 ⊗ exp(s · log(q0* ⊗ q1)).
 /// Evaluated as sin((1−s)θ)/sin θ · q0 + sin(sθ)/sin θ · q1 with the angle θ between the two as
@@ -58,7 +50,7 @@ template <typename T>
   // Far outside [0, 1] the arguments (1 − s)θ and sθ are rounded apart (by ε·|s|θ), and the blend
   // is off the unit sphere by as much (1e-5 at s = 1e12); it is still in the plane of q0 and q1,
   // so normalising puts it back on their geodesic.
-  return detail::normalized_out_of_line(r);
+  return r.normalized();
 }
 
 /// Normalised linear interpolation along the shorter arc: (1−s)·q0 + s·q1, normalised. Cheaper
