@@ -368,9 +368,10 @@ py::array transform_of(const py::object& q_in, const py::object& v_in) {
     for (std::size_t i = 0; i < n; ++i) put(o + 3 * i, transform(quat_at(q.row(i)), one));
     return std::move(out);
   }
-  std::array<T, 3 * kChunkRows> block;  // NOLINT(cppcoreguidelines-pro-type-member-init): written before read
-  for (std::size_t first = 0; first < n; first += kChunkRows) {
-    const std::size_t count = std::min(kChunkRows, n - first);
+  constexpr std::size_t kBlock = 2048;  // vectors: 48 KiB (double), in L2
+  std::array<T, 3 * kBlock> block;      // NOLINT(cppcoreguidelines-pro-type-member-init): written before read
+  for (std::size_t first = 0; first < n; first += kBlock) {
+    const std::size_t count = std::min(kBlock, n - first);
     std::memcpy(block.data(), v.row(first), 3 * count * sizeof(T));
     require_finite_rows(block.data(), count, 3, "`vectors`", first);
     if (q.n == 1) {

@@ -473,7 +473,8 @@ py::array apply(const ScipyRotation& r, const py::object& vectors, bool inverse_
   // The caller's vectors are copied a block at a time into a buffer in cache, checked there and
   // rotated from there (the kernels stream their results past the cache: checking those would
   // read them back from memory).
-  std::array<double, 3 * kChunk> block;  // NOLINT(cppcoreguidelines-pro-type-member-init): written before read
+  constexpr std::size_t kBlock = 2048;   // vectors: 48 KiB, in L2 (fewer kernel calls than kChunk)
+  std::array<double, 3 * kBlock> block;  // NOLINT(cppcoreguidelines-pro-type-member-init): written before read
   const auto checked_block = [in, &block](std::size_t first, std::size_t count) {
     std::memcpy(block.data(), in + 3 * first, 3 * count * sizeof(double));
     require_finite_rows(block.data(), count, 3, "`vectors`", first);
@@ -483,8 +484,8 @@ py::array apply(const ScipyRotation& r, const py::object& vectors, bool inverse_
     // One rotation, many vectors: the batch kernel through R(q), computed once per block.
     const double* q = r.data();
     const Quaternion<double> rotation(q[3], s * q[0], s * q[1], s * q[2]);
-    for (std::size_t first = 0; first < n; first += kChunk) {
-      const std::size_t count = std::min(kChunk, n - first);
+    for (std::size_t first = 0; first < n; first += kBlock) {
+      const std::size_t count = std::min(kBlock, n - first);
       transform_vectors(rotation, checked_block(first, count), o + 3 * first, count);
     }
     return std::move(out);
