@@ -39,3 +39,7 @@ file(WRITE ${FL}/not_unit.toml "[frames.A]\n[frames.B]\nparent = \"A\"\nquat = [
 cli_test(frames_limits_not_unit_no_foreign_hint RC 1
   ERR "^quatframe: [^\n]*not_unit.toml:4: frames.B.quat: [^\n;]*norm is 1.4142135623730951[^\n;]*\n$"
   ARGS frames ${FL}/not_unit.toml)
+
+# frames checks its --gimbal-tolerance with the tool's one tolerance rule (NaN once switched the check off).
+cli_test(frames_limits_gimbal_tolerance_nan RC 2 ERR "^quatframe: --gimbal-tolerance: takes a finite number >= 0, got 'nan'\n$"
+  ARGS frames ${SEED} --gimbal-tolerance nan)

@@ -358,7 +358,7 @@ void register_frames(CLI::App& app) {
                      "How the transform is printed: frame (default, the seed's ^from_to q) or ros, scipy, eigen "
                      "(active: translation, quaternion, rpy and 4x4 matrix as tf2_echo TO FROM prints them)");
   frames->add_option("--gimbal-tolerance", fo.gimbal_tolerance, "Report a gimbal lock this close (radians) to it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(tolerance_validator(true));
   frames->add_option("values", a->values, "The numbers of --vector or --point, after --");
   frames->callback([a] {
     FramesOptions o = a->fo;
