@@ -43,3 +43,11 @@ cli_test(frames_limits_not_unit_no_foreign_hint RC 1
 # frames checks its --gimbal-tolerance with the tool's one tolerance rule (NaN once switched the check off).
 cli_test(frames_limits_gimbal_tolerance_nan RC 2 ERR "^quatframe: --gimbal-tolerance: takes a finite number >= 0, got 'nan'\n$"
   ARGS frames ${SEED} --gimbal-tolerance nan)
+
+# The pictures of such a file are valid XML (XML 1.0 cannot hold ESC or NUL even as a character
+# reference): the names are drawn escaped, as the tree printout writes them.
+foreach(_kind tree frames)
+  add_test(NAME cli.frames_limits_control_names_draw_${_kind} COMMAND sh -c
+    "'${QF}' draw ${_kind} '${FL}/control.toml' -o '${FL}/control_${_kind}.svg' && xmllint --noout '${FL}/control_${_kind}.svg' && grep -c 'a.x1b.31mred' '${FL}/control_${_kind}.svg'; echo rc=$?")
+  set_tests_properties(cli.frames_limits_control_names_draw_${_kind} PROPERTIES PASS_REGULAR_EXPRESSION "^[1-9][0-9]*\nrc=0\n$")
+endforeach()

@@ -6,13 +6,18 @@
 
 #include <Eigen/Geometry>
 #include <fmt/format.h>
+#include <quatframe/error.hpp>
 
 namespace quatframe::draw {
 namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180;
 
-std::string escaped(const std::string& s) {
+/// Text for an SVG attribute or element: first made printable (control characters, NUL and bytes
+/// that are not UTF-8 written as \\x1b, \\0, …, which XML 1.0 could not hold even escaped), then
+/// XML-escaped.
+std::string escaped(const std::string& text) {
+  const std::string s = quatframe::detail::printable(text);
   std::string out;
   out.reserve(s.size());
   for (char c : s) {
