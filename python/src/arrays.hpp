@@ -118,6 +118,23 @@ void require_finite_rows(const T* data, std::size_t rows, std::size_t width, con
   }
 }
 
+/// After rows [first, first + rows) of `in` (rows·3 values, read from the caller's array while the
+/// GIL was released) were rotated into `out`: raises ValueError naming the first row whose result
+/// is not finite. A rotation keeps NaN and infinity (NaN·0 is NaN), so a finite result means the
+/// values the rotation read were finite, whatever another thread wrote into the caller's array
+/// before or after: the check is on what was used, read from the output block still in cache
+/// (no copy of the input). A finite row whose result overflows is named as such.
+template <typename T>
+void require_finite_results(const T* out, const T* in, std::size_t rows, const char* what, std::size_t first) {
+  if (all_finite(out, 3 * rows)) return;
+  for (std::size_t i = 0; i < rows; ++i) {
+    if (all_finite(out + 3 * i, 3)) continue;
+    require_finite_rows(in + 3 * i, 1, 3, what, first + i);
+    throw py::value_error(std::string("The rotated ") + what + " (row " + std::to_string(first + i) +
+                          ") overflows: its values are finite but too large to rotate.");
+  }
+}
+
 /// One input of a row-by-row operation, for pair_rows: `n` rows, each one `noun` (plural
 /// `nouns`), from an array of shape `shape` ("" for an object that has no array, a Rotation).
 /// `rotations` marks a stack of rotations: an empty one does not pair with a single row.

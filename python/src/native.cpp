@@ -358,9 +358,6 @@ py::array transform_of(const py::object& q_in, const py::object& v_in) {
   auto out = CArray<T>(shape_for(n, q.single && v.single, {3}));
   T* o = out.mutable_data();
   const GilRelease release(n);
-  // The caller's vectors are copied a block at a time into a buffer in cache, checked there and
-  // rotated from there (the kernels stream their results past the cache: checking those would
-  // read them back from memory).
   if (v.n == 1 && n != 1) {  // one vector, many rotations
     const std::array<T, 3> x{v.row(0)[0], v.row(0)[1], v.row(0)[2]};
     require_finite_rows(x.data(), 1, 3, "`vectors`", 0);
@@ -368,17 +365,18 @@ py::array transform_of(const py::object& q_in, const py::object& v_in) {
     for (std::size_t i = 0; i < n; ++i) put(o + 3 * i, transform(quat_at(q.row(i)), one));
     return std::move(out);
   }
-  constexpr std::size_t kBlock = 2048;  // vectors: 48 KiB (double), in L2
-  std::array<T, 3 * kBlock> block;      // NOLINT(cppcoreguidelines-pro-type-member-init): written before read
+  // The kernels read the caller's vectors a block at a time and write the block's results, still
+  // in cache, which are then checked (require_finite_results): what is checked is what was used,
+  // with no copy of the input and one read of it from memory.
+  constexpr std::size_t kBlock = 2048;  // vectors: 48 KiB (double) in and out, in L2
   for (std::size_t first = 0; first < n; first += kBlock) {
     const std::size_t count = std::min(kBlock, n - first);
-    std::memcpy(block.data(), v.row(first), 3 * count * sizeof(T));
-    require_finite_rows(block.data(), count, 3, "`vectors`", first);
     if (q.n == 1) {
-      transform_vectors(quat_at(q.row(0)), block.data(), o + 3 * first, count);  // through M(q)
+      transform_vectors(quat_at(q.row(0)), v.row(first), o + 3 * first, count);  // through M(q)
     } else {
-      transform_vectors(q.row(first), block.data(), o + 3 * first, count);  // q[i] ⊗ v[i] ⊗ q[i]*
+      transform_vectors(q.row(first), v.row(first), o + 3 * first, count);  // q[i] ⊗ v[i] ⊗ q[i]*
     }
+    require_finite_results(o + 3 * first, v.row(first), count, "`vectors`", first);
   }
   return std::move(out);
 }

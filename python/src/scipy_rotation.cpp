@@ -470,34 +470,31 @@ py::array apply(const ScipyRotation& r, const py::object& vectors, bool inverse_
   const double* in = v.data();
   const double s = inverse_rotation ? -1.0 : 1.0;
   const GilRelease release(n);
-  // The caller's vectors are copied a block at a time into a buffer in cache, checked there and
-  // rotated from there (the kernels stream their results past the cache: checking those would
-  // read them back from memory).
-  constexpr std::size_t kBlock = 2048;   // vectors: 48 KiB, in L2 (fewer kernel calls than kChunk)
-  std::array<double, 3 * kBlock> block;  // NOLINT(cppcoreguidelines-pro-type-member-init): written before read
-  const auto checked_block = [in, &block](std::size_t first, std::size_t count) {
-    std::memcpy(block.data(), in + 3 * first, 3 * count * sizeof(double));
-    require_finite_rows(block.data(), count, 3, "`vectors`", first);
-    return static_cast<const double*>(block.data());
-  };
+  // The kernels read the caller's vectors a block at a time and write the block's results, still
+  // in cache, which are then checked (require_finite_results): what is checked is what was used,
+  // with no copy of the input and one read of it from memory.
+  constexpr std::size_t kBlock = 2048;  // vectors: 48 KiB in, 48 KiB out, in L2
   if (r.size() == 1) {
     // One rotation, many vectors: the batch kernel through R(q), computed once per block.
     const double* q = r.data();
     const Quaternion<double> rotation(q[3], s * q[0], s * q[1], s * q[2]);
     for (std::size_t first = 0; first < n; first += kBlock) {
       const std::size_t count = std::min(kBlock, n - first);
-      transform_vectors(rotation, checked_block(first, count), o + 3 * first, count);
+      transform_vectors(rotation, in + 3 * first, o + 3 * first, count);
+      require_finite_results(o + 3 * first, in + 3 * first, count, "`vectors`", first);
     }
     return std::move(out);
   }
   if (n_vectors == r.size()) {
     // A rotation per vector: the batch kernel q ⊗ v ⊗ q*, on chunks reordered to (w, x, y, z).
-    for_wxyz_chunks(r, inverse_rotation, [o, &checked_block](const double* wxyz, std::size_t first, std::size_t count) {
-      transform_vectors(wxyz, checked_block(first, count), o + 3 * first, count);
+    for_wxyz_chunks(r, inverse_rotation, [in, o](const double* wxyz, std::size_t first, std::size_t count) {
+      transform_vectors(wxyz, in + 3 * first, o + 3 * first, count);
+      require_finite_results(o + 3 * first, in + 3 * first, count, "`vectors`", first);
     });
     return std::move(out);
   }
-  const double* one = checked_block(0, 1);  // one vector, many rotations
+  const std::array<double, 3> one{in[0], in[1], in[2]};  // one vector, many rotations: read once
+  require_finite_rows(one.data(), 1, 3, "`vectors`", 0);
   const Vector3<double> x(one[0], one[1], one[2]);
   for (std::size_t i = 0; i < n; ++i) {
     const double* q = r.data() + 4 * i;
