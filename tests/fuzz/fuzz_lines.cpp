@@ -27,6 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fuzz_input.hpp"
+#include "fuzz_tool.hpp"
 #include "record.hpp"
 #include "rotation_io.hpp"
 #include "stream.hpp"
@@ -62,16 +63,7 @@ bool printable(std::string_view s) {
   return true;
 }
 
-Side side(Format f, const char* convention = "frame") {
-  Side s;
-  s.format = f;
-  s.convention = parse_convention(convention, "--convention");
-  if (f == Format::euler) {
-    s.sequence = quatframe::EulerSequence::zyx();
-    s.frame = quatframe::EulerFrame::intrinsic;
-  }
-  return s;
-}
+using fuzz::side;
 
 struct Conversion {
   Side from, to;

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "fuzz_input.hpp"
+#include "fuzz_tool.hpp"
 #include "record.hpp"
 #include "rotation_io.hpp"
 #include "text.hpp"
@@ -18,16 +19,7 @@ namespace {
 struct Choice {
   Side from, to;
 };
-Side side(Format f, const char* convention = "frame") {
-  Side s;
-  s.format = f;
-  s.convention = parse_convention(convention, "--convention");
-  if (f == Format::euler) {
-    s.sequence = quatframe::EulerSequence::zyx();
-    s.frame = quatframe::EulerFrame::intrinsic;
-  }
-  return s;
-}
+using fuzz::side;
 Choice options(Format from, Format to, const char* convention = "frame") {
   return {side(from, convention), side(to, convention)};
 }
