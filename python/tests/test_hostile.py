@@ -288,6 +288,24 @@ def test_a_thread_writing_nan_into_the_vectors_never_gives_nan_out():
         assert built > 0
 
 
+def test_a_frames_file_nested_too_deep_is_refused_not_a_crash():
+    # 100 000 dotted parts once overflowed the TOML parser's stack (a segfault in parse_frames).
+    with pytest.raises(ValueError, match="nested deeper than 128 levels"):
+        qf.parse_frames("[frames.A]\n" + "x." * 100_000 + "x = 1\n")
+
+
+def test_a_frames_file_with_a_deep_chain_and_shuffled_samples_loads():
+    # A 20 000-deep parent chain once recursed (and copied the chain) per level; samples in any
+    # order are sorted once; two at the same time are an error naming both lines.
+    chain = "[frames.f0]\n" + "".join(f'[frames.f{i}]\nparent = "f{i - 1}"\n' for i in range(1, 20_000))
+    g = qf.parse_frames(chain)
+    assert len(g.frames()) == 20_000
+    twice = ("[frames.w]\n[frames.r]\nparent = \"w\"\n"
+             "[[frames.r.samples]]\ntime = 2\n[[frames.r.samples]]\ntime = 1\n[[frames.r.samples]]\ntime = 2\n")
+    with pytest.raises(ValueError, match="time 2 is given twice, on lines 5 and 9"):
+        qf.parse_frames(twice)
+
+
 # ================================================================ properties (hypothesis)
 
 PROPERTY = settings(max_examples=150, deadline=None, derandomize=True, database=None,
