@@ -337,7 +337,16 @@ set_tests_properties(cli.line_too_long PROPERTIES PASS_REGULAR_EXPRESSION "^quat
 add_test(NAME cli.line_too_long_third COMMAND sh -c
   "{ printf '1 0 0 0\\n0 1 0 0\\n'; head -c 2097152 /dev/zero | tr '\\000' 1; } | '${QF}' convert --from quat --to quat --keep-going 2>&1; echo rc=$?")
 set_tests_properties(cli.line_too_long_third PROPERTIES PASS_REGULAR_EXPRESSION "^1 0 0 0\n0 1 0 0\nquatframe: line 3 ${TOO_LONG}\nrc=1\n$")
-add_test(NAME cli.dev_zero COMMAND sh -c "ulimit -v 1000000; timeout 20 '${QF}' convert --from quat --to quat < /dev/zero 2>&1; echo rc=$?")
+# The memory bound (ulimit -v) holds the plain build to it; a sanitizer build reserves terabytes of
+# shadow address space at start, so there the bound is left off and only the error is checked.
+if(QUATFRAME_SANITIZE)
+  set(MEMORY_BOUND_1G "")
+  set(MEMORY_BOUND_2G "")
+else()
+  set(MEMORY_BOUND_1G "ulimit -v 1000000; ")
+  set(MEMORY_BOUND_2G "ulimit -v 2000000; ")
+endif()
+add_test(NAME cli.dev_zero COMMAND sh -c "${MEMORY_BOUND_1G}timeout 20 '${QF}' convert --from quat --to quat < /dev/zero 2>&1; echo rc=$?")
 set_tests_properties(cli.dev_zero PROPERTIES PASS_REGULAR_EXPRESSION "^quatframe: line 1 ${TOO_LONG}\nrc=1\n$" TIMEOUT 30)
 add_test(NAME cli.nul_stream COMMAND sh -c "head -c 5000000 /dev/zero | '${QF}' mean 2>&1; echo rc=$?")
 set_tests_properties(cli.nul_stream PROPERTIES PASS_REGULAR_EXPRESSION "^quatframe: line 1 ${TOO_LONG}\nrc=1\n$")
@@ -348,7 +357,7 @@ set_tests_properties(cli.max_line_bytes_option PROPERTIES PASS_REGULAR_EXPRESSIO
 cli_test(max_line_bytes_zero RC 2 ERR "^quatframe: --max-line-bytes: " ARGS convert --from quat --to quat --max-line-bytes 0)
 # --columns: checked before anything is allocated, as usage errors.
 add_test(NAME cli.columns_huge_range COMMAND sh -c
-  "ulimit -v 2000000; '${QF}' convert --from quat --to quat --columns 1-4000000000 < /dev/null 2>&1; echo rc=$?")
+  "${MEMORY_BOUND_2G}'${QF}' convert --from quat --to quat --columns 1-4000000000 < /dev/null 2>&1; echo rc=$?")
 set_tests_properties(cli.columns_huge_range PROPERTIES PASS_REGULAR_EXPRESSION
   "^quatframe: --columns '1-4000000000': field 4000000000 is beyond any line of at most 1048576 bytes \\(--max-line-bytes\\) \\(give 1-based fields as in cut -f: 2,3,4,5 or 2-5\\)\nrc=2\n$")
 cli_test(columns_too_many RC 2 ERR "^quatframe: --columns '1-65': 65 fields picked, at most 64 may be" ARGS convert --from quat --to quat --columns 1-65)
