@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <unordered_map>
 
 #include <quatframe/frames_file.hpp>
 #include <quatframe/interpolation.hpp>
@@ -134,8 +135,17 @@ void run_frames(const FramesDrawArgs& a) {
   const std::optional<Real> time = drawing_time(g, tree, a);
   std::vector<draw::Triad> triads;
   std::vector<std::string> parents;
+  // The tree comes parents first (depth first from the root): each frame's pose in the root is
+  // its parent's times its one edge, so a chain n deep costs n products, not n²/2.
+  std::unordered_map<std::string, RigidTransform<Real>> root_from;
+  root_from.reserve(tree.size());
   for (const FrameInfo& f : tree) {
-    const RigidTransform<Real> root_from_f = time ? g.lookup(root, f.name, *time) : g.lookup(root, f.name);
+    RigidTransform<Real> root_from_f = RigidTransform<Real>::identity();
+    if (!f.parent.empty()) {
+      const RigidTransform<Real> parent_from_f = time ? g.lookup(f.parent, f.name, *time) : g.lookup(f.parent, f.name);
+      root_from_f = root_from.at(f.parent) * parent_from_f;
+    }
+    root_from.emplace(f.name, root_from_f);
     // ^f_root M carries f coordinates into the root: its columns are f's axes in the root.
     triads.push_back({f.name, to_double(matrix_from_quaternion(root_from_f.rotation)), to_double(root_from_f.translation)});
     parents.push_back(f.parent);
