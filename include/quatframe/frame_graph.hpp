@@ -386,7 +386,7 @@ class BasicFrameGraph {
     const std::string a = common_ancestor(target, source);
     const Transform lca_from_source = up_to(source, a, time, ex);
     const Transform lca_from_target = up_to(target, a, time, ex);
-    const Transform out = lca_from_target.inverse() * lca_from_source;
+    Transform out = lca_from_target.inverse() * lca_from_source;
     if (!all_finite(out)) {
       // Origins near the largest double add up past it: an error, not an infinite origin.
       ::quatframe::detail::raise(ErrorCode::non_finite, "the origin of frame '" + source + "' in frame '" + target +
